@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.22)
+project(rcmsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# options are prefixed so that a parent project can set them without clashes
+option(RCMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RCMSIM_BUILD_BENCH "Build the Google Benchmark suite (rcmsim_bench)" ON)
+option(RCMSIM_BUILD_RENDER "Build the OSMesa renderer (video, plots, snapshots)" ON)
+option(RCMSIM_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(Threads REQUIRED)
+
+# warnings live on an interface target so that every rcmsim target gets the same set
+add_library(rcmsim_warnings INTERFACE)
+target_compile_options(rcmsim_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${RCMSIM_WERROR}>:-Werror>)
+
+# where the shipped models and scenarios live, for the build tree and for tests
+set(RCMSIM_SOURCE_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+set(RCMSIM_SOURCE_SCENARIO_DIR "${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+include(cmake/rcmsim_helpers.cmake)
+
+add_subdirectory(src/control)
+add_subdirectory(src/description)
+add_subdirectory(src/sim)
+add_subdirectory(src/scenario)
+add_subdirectory(src/run)
+if(RCMSIM_BUILD_RENDER)
+  add_subdirectory(src/render)
+endif()
+add_subdirectory(src/cli)
+
+if(RCMSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(RCMSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# install rules and the exported package, so that find_package(rcmsim) works
+install(DIRECTORY include/rcmsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rcmsim/models)
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rcmsim/scenarios)
+install(EXPORT rcmsimTargets NAMESPACE rcmsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rcmsim)
+configure_package_config_file(cmake/rcmsimConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rcmsim)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rcmsim)

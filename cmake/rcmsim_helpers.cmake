@@ -1,0 +1,29 @@
+# rcmsim_library(NAME <name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# Defines rcmsim_<name> with the alias rcmsim::<name>, exported for find_package(rcmsim).
+function(rcmsim_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  set(target rcmsim_${ARG_NAME})
+  add_library(${target} ${ARG_SOURCES})
+  add_library(rcmsim::${ARG_NAME} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${ARG_NAME})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS}
+                        $<BUILD_INTERFACE:rcmsim_warnings>)
+  install(TARGETS ${target} EXPORT rcmsimTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+# rcmsim_test(<name> <source> LIBS ...): one GoogleTest executable, discovered by ctest.
+function(rcmsim_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main rcmsim_warnings)
+  target_compile_definitions(${name} PRIVATE
+    RCMSIM_MODEL_DIR="${RCMSIM_SOURCE_MODEL_DIR}"
+    RCMSIM_SCENARIO_DIR="${RCMSIM_SOURCE_SCENARIO_DIR}"
+    RCMSIM_TEST_DIR="${PROJECT_SOURCE_DIR}/tests")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,1 @@
+# rcmsim_render: filled in by its issue

@@ -1,0 +1,1 @@
+# rcmsim_run: filled in by its issue

@@ -1,0 +1,1 @@
+# rcmsim_scenario: filled in by its issue

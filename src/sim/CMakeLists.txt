@@ -1,0 +1,1 @@
+# rcmsim_sim: filled in by its issue

@@ -1,0 +1,31 @@
+#!/bin/sh
+# Installs the Debian 12 packages rcmsim needs, and nothing else.
+# Idempotent: when every package is already installed it only checks and exits (well under 1 s).
+# Needs root (or sudo) only when something is missing.
+set -eu
+
+PACKAGES="build-essential cmake pkg-config git
+libmujoco-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libosmesa6-dev liblodepng-dev
+libgtest-dev googletest libbenchmark-dev ffmpeg"
+
+missing=""
+for p in $PACKAGES; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  case "$status" in
+    *"install ok installed"*) ;;
+    *) missing="$missing $p" ;;
+  esac
+done
+
+if [ -z "$missing" ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+
+echo "install-deps: installing:$missing"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing
