@@ -1,5 +1,4 @@
 add_executable(rcmsim main.cpp)
-target_link_libraries(rcmsim PRIVATE rcmsim::description rcmsim_warnings)
+target_link_libraries(rcmsim PRIVATE rcmsim::app rcmsim_warnings)
 set_target_properties(rcmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(rcmsim PRIVATE RCMSIM_MODEL_DIR="${RCMSIM_SOURCE_MODEL_DIR}")
 install(TARGETS rcmsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

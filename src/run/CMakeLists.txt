@@ -1,1 +1,7 @@
-# rcmsim_run: filled in by its issue
+# the scenario runner: scenario -> model -> controller -> plant -> metrics
+rcmsim_library(NAME run
+  SOURCES running_stats.cpp json_writer.cpp atomic_file.cpp timeseries_writer.cpp run_metrics.cpp
+          model_paths.cpp runner.cpp
+  PUBLIC_LIBS rcmsim::control rcmsim::scenario rcmsim::sim
+  PRIVATE_LIBS rcmsim::description)
+target_compile_definitions(rcmsim_run PRIVATE RCMSIM_SOURCE_MODEL_DIR="${RCMSIM_SOURCE_MODEL_DIR}")

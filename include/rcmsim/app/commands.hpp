@@ -1,0 +1,28 @@
+// The subcommands of the rcmsim command line, one function each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rcmsim::app {
+
+/// Arguments after the subcommand name.
+using Args = std::vector<std::string>;
+
+/// `rcmsim run SCENARIO [options]`: runs a scenario and writes its outputs. Returns the exit status.
+int runCommand(const Args& args);
+/// `rcmsim validate SCENARIO [--param K=V]...`: checks a scenario without running it.
+int validateCommand(const Args& args);
+/// `rcmsim render SCENARIO --at T --out FILE.png`: one frame at sim time T.
+int renderCommand(const Args& args);
+/// `rcmsim info`: a summary of the default world.
+int infoCommand(const Args& args);
+/// `rcmsim sweep SCENARIO --param KEY=SPEC ... --out DIR`: a parameter grid.
+int sweepCommand(const Args& args);
+/// `rcmsim sweep-merge --out FILE SHARD.csv...`: joins shard CSVs.
+int sweepMergeCommand(const Args& args);
+
+/// Prints "rcmsim: error: <message>" on stderr (one line).
+void printError(const std::string& message);
+
+}  // namespace rcmsim::app

@@ -1,0 +1,19 @@
+// Loading a scenario from the command line, and checking an output folder before a run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rcmsim/scenario/scenario.hpp"
+
+namespace rcmsim::app {
+
+/// Loads SCENARIO with `--param KEY=VALUE` overrides; throws scenario::ScenarioError.
+scenario::Scenario loadScenarioArgs(const std::string& path, const std::vector<std::string>& params);
+
+/// Throws std::runtime_error (one line naming the folder) when `dir` exists but is not a
+/// writable folder, or when it does not exist and its nearest existing ancestor is not a
+/// writable folder. Creates nothing.
+void checkOutputFolderUsable(const std::string& dir);
+
+}  // namespace rcmsim::app

@@ -1,0 +1,56 @@
+// Metrics of one run, accumulated step by step in constant memory, and their JSON form.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rcmsim/run/running_stats.hpp"
+#include "rcmsim/scenario/scenario.hpp"
+
+namespace rcmsim::run {
+
+/// What a run measured. Statistics of the insertion phase cover every control step from the
+/// first step in the insertion phase to the end of the run (the path's end, `duration`, or an
+/// abort). Units: m, s, N.
+struct RunMetrics {
+  std::string scenario;             ///< scenario name
+  std::string mode;                 ///< "kinematic" | "dynamic"
+  std::string integration;          ///< "pose" | "joint" (kinematic), "mujoco" (dynamic)
+  bool completed{false};            ///< false when the run aborted
+  std::string abort_reason;         ///< empty when completed
+  std::string end_reason;           ///< "path_end", "duration", "abort"
+  double sim_time_s{0.0};           ///< s, simulated time at the end
+  double wall_time_s{0.0};          ///< s, wall-clock time of the control loop
+  long long control_steps{0};       ///< control steps executed
+
+  double approach_duration_s{0.0};        ///< s, time spent in the approach phase
+  double approach_final_tip_to_incision_m{0.0};  ///< m, |TR| when the approach ended
+  bool reached_insertion{false};          ///< the approach ended
+
+  double insertion_duration_s{0.0};  ///< s, time in insertion (and done) phases
+  double path_progress{0.0};         ///< 1, fraction of the path's arc length reached
+  RunningStats rcm_error_m;          ///< m, incision point to shaft axis line
+  RunningStats path_error_m;         ///< m, tip to reference polyline
+  RunningStats trocar_force_n;       ///< N, tool-on-trocar contact force (dynamic only)
+  RunningStats trocar_displacement_m;  ///< m, trocar from rest (dynamic only)
+  bool has_trocar{false};            ///< dynamic mode: trocar statistics are meaningful
+
+  std::vector<std::string> expect_failures;  ///< one line per failed `expect` threshold
+  bool expect_checked{false};                ///< the scenario had an `expect` section
+
+  /// Real-time factor: sim_time_s / wall_time_s (0 when wall time is 0).
+  double realtimeFactor() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }
+};
+
+/// Checks every threshold of `expect` against `m` and fills m.expect_failures, e.g.
+/// "rcm_error_max: measured 6.1e-05 m > expected 5e-05 m". A run that did not reach the
+/// insertion phase fails every insertion threshold.
+void evaluateExpect(const scenario::ExpectConfig& expect, RunMetrics& m);
+
+/// The metrics.json document (keys as in docs/outputs.md).
+std::string metricsToJson(const RunMetrics& m);
+
+/// A short human-readable summary (several lines) for the terminal.
+std::string metricsSummary(const RunMetrics& m);
+
+}  // namespace rcmsim::run

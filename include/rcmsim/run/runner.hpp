@@ -1,0 +1,94 @@
+// Runs one scenario: scenario -> model -> controller -> plant -> metrics (and observers).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "rcmsim/control/control_stack.hpp"
+#include "rcmsim/control/kinematic_plant.hpp"
+#include "rcmsim/run/run_metrics.hpp"
+#include "rcmsim/scenario/scenario.hpp"
+#include "rcmsim/sim/dynamic_plant.hpp"
+#include "rcmsim/sim/world_config.hpp"
+
+namespace rcmsim::run {
+
+/// What an observer sees at every control step (after the controller, before the plant moves).
+struct StepSample {
+  double t_s{0.0};                                  ///< s, simulated time of the measurement
+  const control::ControlStepResult* control{nullptr};  ///< controller outputs at t_s
+  const control::JointVector* q{nullptr};           ///< rad, measured joint positions at t_s
+  double path_error_m{0.0};                         ///< m, tip to polyline (NaN in approach)
+  double trocar_force_n{0.0};                       ///< N (NaN in kinematic mode)
+  double trocar_displacement_m{0.0};                ///< m (NaN in kinematic mode)
+  mjData* data{nullptr};                            ///< the dynamic plant's data, else nullptr
+};
+
+/// Receives every control step of a run (video recorder, plot collector, ...). Observers must
+/// not change the simulation.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  /// Called once per control step.
+  virtual void onStep(const StepSample& sample) = 0;
+};
+
+/// Options of Runner::run() that are not part of the scenario.
+struct RunOptions {
+  std::string out_dir;            ///< folder for timeseries.csv and metrics.json; empty: no files
+  bool progress{false};           ///< print a progress line on stderr
+  std::optional<double> max_sim_time;  ///< s, stop earlier than `duration` (tests, previews)
+  StepObserver* observer{nullptr};  ///< optional, not owned
+};
+
+/// Prepares and runs one scenario. The constructor does every check that needs no output
+/// (the scenario against the arm, the path, the world model in dynamic mode) and throws on bad
+/// input, so that nothing is written for a bad scenario. run() may be called once.
+///
+/// Per control step k (t = k * control.period): the controller reads the measured joint angles
+/// q and computes qd_cmd; metrics, the CSV row and the observer see the state at t; the
+/// watchdog checks it; the plant then advances one period with qd_cmd. The run ends at the path's
+/// end (phase done), at `duration` (or max_sim_time), or on an abort: watchdog (RCM error
+/// over watchdog.rcm_error_limit during insertion, trocar force over watchdog.trocar_force_limit),
+/// a MuJoCo warning, or a non-finite state.
+class Runner {
+ public:
+  /// Loads the arm model from `model_dir` (empty: findModelDir()) and builds controller and
+  /// plant. Throws scenario::ScenarioError, description::UrdfError, sim::WorldError or
+  /// std::invalid_argument / std::runtime_error with a one-line message on bad input.
+  explicit Runner(const scenario::Scenario& scenario, const std::string& model_dir = "",
+                  sim::MjModelShared world = nullptr);
+  ~Runner();
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
+
+  /// Runs the scenario and returns its metrics (expect already evaluated).
+  RunMetrics run(const RunOptions& options);
+
+  /// The MuJoCo world of the scenario (loaded on first use in kinematic mode).
+  sim::MjModelShared worldModel();
+  /// The reference path in the world (m).
+  const control::Path& path() const { return stack_->path(); }
+  /// The scenario.
+  const scenario::Scenario& scenario() const { return scenario_; }
+  /// The models folder used.
+  const std::string& modelDir() const { return model_dir_; }
+
+ private:
+  scenario::Scenario scenario_;
+  std::string model_dir_;
+  control::ArmModel arm_;
+  std::unique_ptr<control::ControlStack> stack_;
+  sim::MjModelShared world_;
+  std::unique_ptr<sim::DynamicPlant> dynamic_;
+  std::unique_ptr<control::KinematicPlant> kinematic_;
+  bool ran_{false};
+};
+
+/// The controller configuration a scenario asks for.
+control::ControllerConfig controllerConfigFor(const scenario::Scenario& s);
+/// The world configuration a scenario asks for.
+sim::WorldConfig worldConfigFor(const scenario::Scenario& s);
+
+}  // namespace rcmsim::run

@@ -1,0 +1,89 @@
+#include "rcmsim/app/cli.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "rcmsim/app/commands.hpp"
+#include "rcmsim/run/exit_code.hpp"
+
+#ifndef RCMSIM_VERSION
+#define RCMSIM_VERSION "unknown"
+#endif
+
+namespace rcmsim::app {
+namespace {
+
+const char* kHelp = R"(rcmsim: simulation testbed for remote-centre-of-motion (RCM) control.
+
+Usage:
+  rcmsim run SCENARIO.yaml [--out DIR] [--quiet] [--video] [--no-plots]
+                           [--param KEY=VALUE]... [--max-time SECONDS]
+      Runs a scenario. Writes DIR/metrics.json, DIR/timeseries.csv, DIR/errors.png,
+      DIR/path.png and, with --video (or output.video: true), DIR/video.mp4.
+      DIR defaults to runs/<scenario name>/. --max-time stops the run early (s).
+  rcmsim validate SCENARIO.yaml [--param KEY=VALUE]...
+      Checks a scenario (keys, types, ranges, path, joint limits, reach) without running it.
+  rcmsim render SCENARIO.yaml --at SECONDS --out FRAME.png [--param KEY=VALUE]...
+      Runs the scenario up to sim time SECONDS and renders that one frame.
+  rcmsim sweep SCENARIO.yaml --param KEY=SPEC... --out DIR [--jobs N] [--shard I/N]
+      Runs a parameter grid; SPEC is START:STOP:N, START:STOP:Nlog or A,B,C.
+  rcmsim sweep-merge --out FILE.csv SHARD.csv...
+      Joins the CSVs of sweep shards into the file a single sweep would have written.
+  rcmsim info
+      Prints a summary of the default simulated world.
+  rcmsim --help | --version
+
+Exit status:
+  0 success (and every `expect` threshold passed)   1 bad command line
+  2 bad input (scenario, model, output settings): nothing was written
+  3 the run aborted (watchdog, MuJoCo warning, non-finite state): partial outputs, marked incomplete
+  4 the run completed but an `expect` threshold failed
+
+Units are SI throughout (m, rad, s, N). Documentation: README.md and docs/ in the source tree.
+)";
+
+}  // namespace
+
+void printError(const std::string& message) {
+  std::fprintf(stderr, "rcmsim: error: %s\n", message.c_str());
+}
+
+int runCommandLine(int argc, char** argv) {
+  try {
+    if (argc < 2) {
+      std::fputs(kHelp, stderr);
+      return run::toInt(run::ExitCode::kUsage);
+    }
+    const std::string cmd = argv[1];
+    Args args(argv + 2, argv + argc);
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (cmd == "--version") {
+      std::printf("rcmsim %s\n", RCMSIM_VERSION);
+      return 0;
+    }
+    for (const auto& a : args) {
+      if (a == "--help" || a == "-h") {
+        std::fputs(kHelp, stdout);
+        return 0;
+      }
+    }
+    if (cmd == "run") return runCommand(args);
+    if (cmd == "validate") return validateCommand(args);
+    if (cmd == "render") return renderCommand(args);
+    if (cmd == "info") return infoCommand(args);
+    if (cmd == "sweep") return sweepCommand(args);
+    if (cmd == "sweep-merge") return sweepMergeCommand(args);
+    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, info; see --help)");
+    return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kAborted);
+  }
+}
+
+}  // namespace rcmsim::app

@@ -1,0 +1,267 @@
+// `rcmsim run`, `rcmsim validate`, `rcmsim render` and `rcmsim info`.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "rcmsim/app/arg_parser.hpp"
+#include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/plot_collector.hpp"
+#include "rcmsim/app/scenario_input.hpp"
+#include "rcmsim/app/video_observer.hpp"
+#include "rcmsim/render/plots.hpp"
+#include "rcmsim/render/scene_decor.hpp"
+#include "rcmsim/render/snapshot.hpp"
+#include "rcmsim/render/video_config.hpp"
+#include "rcmsim/run/atomic_file.hpp"
+#include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/run/model_paths.hpp"
+#include "rcmsim/run/runner.hpp"
+#include "rcmsim/scenario/path_points.hpp"
+#include "rcmsim/sim/world_loader.hpp"
+#include "rcmsim/sim/world_summary.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rcmsim::app {
+namespace {
+
+// fans one step out to several observers
+class ObserverList : public run::StepObserver {
+ public:
+  void add(run::StepObserver* o) {
+    if (o) list_.push_back(o);
+  }
+  void onStep(const run::StepSample& s) override {
+    for (auto* o : list_) o->onStep(s);
+  }
+  bool empty() const { return list_.empty(); }
+
+ private:
+  std::vector<run::StepObserver*> list_;
+};
+
+// keeps the last sample's joint angles and data, for `render`
+class LastSample : public run::StepObserver {
+ public:
+  void onStep(const run::StepSample& s) override {
+    t_s = s.t_s;
+    q = *s.q;
+    data = s.data;
+    phase = control::toString(s.control->phase);
+    rcm = s.control->rcm_error_m;
+    path = s.path_error_m;
+    p_WT = s.control->p_WT;
+  }
+  double t_s{0.0};
+  control::JointVector q{control::JointVector::Zero()};
+  mjData* data{nullptr};
+  const char* phase{""};
+  double rcm{0.0}, path{0.0};
+  Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};
+};
+
+}  // namespace
+
+int runCommand(const Args& raw) {
+  ParsedArgs a;
+  try {
+    a = ParsedArgs::parse(raw, {"--quiet", "--video", "--no-plots", "--no-video"},
+                          {"--out", "--max-time", "--model-dir"}, {"--param"});
+    if (a.positional.size() != 1) throw UsageError("run needs exactly one SCENARIO file (see --help)");
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  }
+  const std::string scenario_path = a.positional[0];
+
+  // every check that needs no output happens before the output folder is touched
+  std::unique_ptr<run::Runner> runner;
+  std::string out_dir;
+  bool video = false, plots = true;
+  std::optional<double> max_time;
+  try {
+    const scenario::Scenario s = loadScenarioArgs(scenario_path, a.all("--param"));
+    video = (s.output.video || a.has("--video")) && !a.has("--no-video");
+    plots = s.output.plots && !a.has("--no-plots");
+    if (!a.value("--max-time").empty()) max_time = parseDouble(a.value("--max-time"), "--max-time");
+    out_dir = a.value("--out", "runs/" + s.name);
+    checkOutputFolderUsable(out_dir);
+    runner = std::make_unique<run::Runner>(s, a.value("--model-dir"));
+    if (video) {
+      const render::VideoConfig vc = videoConfigFor(s);
+      vc.validate();
+      for (const auto& cam : {vc.camera, vc.closeup_camera}) cam.validateAgainst(runner->worldModel().get());
+      render::findExecutable("ffmpeg");
+    }
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+
+  const scenario::Scenario& s = runner->scenario();
+  try {
+    fs::create_directories(out_dir);
+  } catch (const std::exception& e) {
+    printError(out_dir + ": cannot create the output folder (" + e.what() + ")");
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+
+  // observers: plots and video
+  const double t_end = max_time ? std::min(*max_time, s.duration) : s.duration;
+  const long long expected_steps = static_cast<long long>(t_end / s.control.period) + 1;
+  ObserverList observers;
+  std::unique_ptr<PlotCollector> collector;
+  if (plots) {
+    collector = std::make_unique<PlotCollector>(expected_steps);
+    observers.add(collector.get());
+  }
+  std::unique_ptr<VideoObserver> recorder;
+  const std::vector<Eigen::Vector3d> path_W = scenario::pathPointsWorld(s);
+  if (video) {
+    try {
+      recorder = std::make_unique<VideoObserver>(runner->worldModel(), videoConfigFor(s),
+                                                 out_dir + "/video.mp4", path_W, s.trocar.position);
+    } catch (const std::exception& e) {
+      printError(e.what());
+      return run::toInt(run::ExitCode::kBadInput);
+    }
+    observers.add(recorder.get());
+  }
+
+  run::RunOptions opt;
+  opt.out_dir = out_dir;
+  opt.progress = !a.has("--quiet") && isatty(STDERR_FILENO);
+  opt.max_sim_time = max_time;
+  opt.observer = observers.empty() ? nullptr : &observers;
+
+  run::RunMetrics m;
+  try {
+    m = runner->run(opt);
+    if (recorder) recorder->finish();
+    if (collector) {
+      render::writeErrorPlot(out_dir + "/errors.png", collector->t_s, collector->rcm_error_m,
+                             collector->path_error_m, collector->t_switch_s);
+      render::writePathPlot(out_dir + "/path.png", path_W, collector->p_WT, s.trocar.position);
+    }
+    run::writeFileAtomically(out_dir + "/metrics.json", run::metricsToJson(m));
+  } catch (const std::exception& e) {
+    if (recorder) {
+      try {
+        recorder->finish();
+      } catch (...) {
+      }
+    }
+    printError(std::string("run failed: ") + e.what());
+    return run::toInt(run::ExitCode::kAborted);
+  }
+
+  std::fputs(run::metricsSummary(m).c_str(), stdout);
+  std::printf("  outputs   : %s/\n", out_dir.c_str());
+  if (!m.completed) {
+    printError("run aborted: " + m.abort_reason);
+    return run::toInt(run::ExitCode::kAborted);
+  }
+  if (!m.expect_failures.empty()) {
+    for (const auto& f : m.expect_failures) printError(scenario_path + ": expect." + f);
+    return run::toInt(run::ExitCode::kExpectFailed);
+  }
+  return 0;
+}
+
+int validateCommand(const Args& raw) {
+  ParsedArgs a;
+  try {
+    a = ParsedArgs::parse(raw, {}, {"--model-dir"}, {"--param"});
+    if (a.positional.size() != 1) throw UsageError("validate needs exactly one SCENARIO file");
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  }
+  try {
+    const scenario::Scenario s = loadScenarioArgs(a.positional[0], a.all("--param"));
+    run::Runner runner(s, a.value("--model-dir"));
+    runner.worldModel();
+    std::printf("%s: ok (%s, %s mode, path %.4f m, %zu points)\n", a.positional[0].c_str(),
+                s.name.c_str(), scenario::toString(s.mode), runner.path().length(),
+                runner.path().size());
+    return 0;
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+}
+
+int renderCommand(const Args& raw) {
+  ParsedArgs a;
+  double at = 0.0;
+  try {
+    a = ParsedArgs::parse(raw, {}, {"--at", "--out", "--model-dir"}, {"--param"});
+    if (a.positional.size() != 1) throw UsageError("render needs exactly one SCENARIO file");
+    if (a.value("--out").empty()) throw UsageError("render needs --out FRAME.png");
+    at = parseDouble(a.value("--at", "0"), "--at");
+    if (at < 0.0) throw UsageError("--at: must be >= 0 s");
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  }
+  const std::string png = a.value("--out");
+  try {
+    const scenario::Scenario s = loadScenarioArgs(a.positional[0], a.all("--param"));
+    const fs::path parent = fs::absolute(png).parent_path();
+    checkOutputFolderUsable(parent.string());
+    run::Runner runner(s, a.value("--model-dir"));
+    const render::VideoConfig vc = videoConfigFor(s);
+    vc.validate();
+    vc.camera.validateAgainst(runner.worldModel().get());
+
+    LastSample last;
+    run::RunOptions opt;
+    opt.max_sim_time = at;
+    opt.observer = &last;
+    const run::RunMetrics m = runner.run(opt);
+    PoseView view(runner.worldModel());
+    mjData* d = last.data ? last.data : view.pose(last.q, last.t_s);
+    render::SceneDecor decor;
+    decor.setReferencePath(scenario::pathPointsWorld(s));
+    decor.setIncisionPoint(s.trocar.position);
+    render::OverlayState o;
+    o.t_s = last.t_s;
+    o.phase = last.phase;
+    o.rcm_error_m = last.rcm;
+    o.path_error_m = last.path;
+    o.p_WT = last.p_WT;
+    render::renderSnapshot(runner.worldModel().get(), d, vc.camera, &o, vc.width, vc.height, png, &decor);
+    std::printf("%s: frame at t = %.3f s (%s)%s\n", png.c_str(), last.t_s, last.phase,
+                m.completed ? "" : " [run aborted before --at]");
+    return 0;
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+}
+
+int infoCommand(const Args& raw) {
+  try {
+    ParsedArgs a = ParsedArgs::parse(raw, {}, {"--model-dir"});
+    const std::string dir = a.value("--model-dir").empty() ? run::findModelDir() : a.value("--model-dir");
+    const sim::WorldConfig cfg;
+    auto model = sim::loadWorld(dir + "/world.xml.in", cfg);
+    std::fputs(sim::describeWorld(model.get(), cfg).c_str(), stdout);
+    return 0;
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+}
+
+}  // namespace rcmsim::app

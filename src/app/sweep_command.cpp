@@ -1,0 +1,77 @@
+// `rcmsim sweep` and `rcmsim sweep-merge` (parameter grids).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "rcmsim/app/arg_parser.hpp"
+#include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/scenario_input.hpp"
+#include "rcmsim/app/sweep_grid.hpp"
+#include "rcmsim/app/sweep_runner.hpp"
+#include "rcmsim/run/exit_code.hpp"
+
+namespace rcmsim::app {
+
+int sweepCommand(const Args& raw) {
+  ParsedArgs a;
+  SweepOptions opt;
+  std::vector<SweepAxis> axes;
+  try {
+    a = ParsedArgs::parse(raw, {"--quiet"}, {"--out", "--jobs", "--shard", "--model-dir"},
+                          {"--param", "--set"});
+    if (a.positional.size() != 1) throw UsageError("sweep needs exactly one SCENARIO file");
+    if (a.value("--out").empty()) throw UsageError("sweep needs --out DIR");
+    opt.scenario_path = a.positional[0];
+    opt.out_dir = a.value("--out");
+    opt.fixed = a.all("--set");
+    opt.model_dir = a.value("--model-dir");
+    opt.progress = !a.has("--quiet");
+    if (!a.value("--jobs").empty()) opt.jobs = static_cast<int>(parsePositiveInt(a.value("--jobs"), "--jobs"));
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  }
+  try {
+    for (const auto& p : a.all("--param")) axes.push_back(parseSweepAxis(p));
+    if (!a.value("--shard").empty()) {
+      const auto [i, n] = parseShard(a.value("--shard"));
+      opt.shard_index = i;
+      opt.shard_count = n;
+    }
+    const SweepGrid grid(axes);
+    // the base scenario must be valid on its own (a bad grid value only fails its own point)
+    (void)loadScenarioArgs(opt.scenario_path, opt.fixed);
+    checkOutputFolderUsable(opt.out_dir);
+    std::filesystem::create_directories(opt.out_dir);
+    const SweepSummary s = runSweep(grid, opt);
+    std::printf("sweep: %lld points (%lld failed) in %.2f s -> %s\n", s.points, s.failed,
+                s.wall_time_s, s.csv_path.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+}
+
+int sweepMergeCommand(const Args& raw) {
+  ParsedArgs a;
+  try {
+    a = ParsedArgs::parse(raw, {}, {"--out"});
+    if (a.value("--out").empty()) throw UsageError("sweep-merge needs --out FILE.csv");
+    if (a.positional.empty()) throw UsageError("sweep-merge needs at least one SHARD.csv");
+  } catch (const UsageError& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kUsage);
+  }
+  try {
+    mergeSweepCsvs(a.positional, a.value("--out"));
+    std::printf("sweep-merge: %zu files -> %s\n", a.positional.size(), a.value("--out").c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
+  }
+}
+
+}  // namespace rcmsim::app

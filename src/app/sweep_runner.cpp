@@ -1,0 +1,244 @@
+#include "rcmsim/app/sweep_runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "rcmsim/run/atomic_file.hpp"
+#include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/run/model_paths.hpp"
+#include "rcmsim/run/runner.hpp"
+#include "rcmsim/scenario/scenario_loader.hpp"
+#include "rcmsim/sim/world_loader.hpp"
+
+namespace rcmsim::app {
+namespace {
+
+const char* kMetricColumns =
+    "status,reason,completed,end_reason,sim_time_s,control_steps,approach_duration_s,path_progress,"
+    "rcm_error_max_m,rcm_error_rms_m,rcm_error_mean_m,rcm_error_std_m,"
+    "path_error_max_m,path_error_rms_m,path_error_mean_m,path_error_std_m,"
+    "trocar_force_max_n,trocar_force_rms_n,trocar_displacement_max_m";
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string r = "\"";
+  for (char c : s) {
+    if (c == '"') r += '"';
+    r += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return r + "\"";
+}
+
+std::string num(double x) { return std::isfinite(x) ? formatDouble(x) : std::string(); }
+
+// world models shared between points whose world is the same (same generated MJCF text)
+class ModelCache {
+ public:
+  explicit ModelCache(std::string template_path)
+      : template_path_(std::move(template_path)), template_text_(sim::readTextFile(template_path_)) {}
+  sim::MjModelShared get(const sim::WorldConfig& cfg) {
+    const std::string xml = sim::generateWorldXml(template_text_, template_path_, cfg);
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = cache_.find(xml);
+    if (it != cache_.end()) return it->second;
+    sim::MjModelShared m(sim::loadModelFromString(xml, "world.xml"));
+    if (cache_.size() > 64) cache_.clear();  // bound the memory of very wide world sweeps
+    cache_.emplace(xml, m);
+    return m;
+  }
+
+ private:
+  std::string template_path_;
+  std::string template_text_;
+  std::mutex mutex_;
+  std::map<std::string, sim::MjModelShared> cache_;
+};
+
+struct PointRow {
+  long long point{-1};
+  std::string text;  // the CSV row, without newline
+};
+
+std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions& opt,
+                     const std::string& model_dir, ModelCache& models) {
+  const std::vector<std::string> values = grid.pointValues(point);
+  std::string row = std::to_string(point);
+  for (const auto& v : values) row += "," + csvField(v);
+
+  int status = 0;
+  std::string reason;
+  run::RunMetrics m;
+  bool ran = false;
+  try {
+    std::vector<scenario::ParamOverride> overrides;
+    for (const auto& f : opt.fixed) overrides.push_back(scenario::parseParamOverride(f));
+    for (std::size_t a = 0; a < values.size(); ++a) overrides.push_back({grid.axes()[a].key, values[a]});
+    const scenario::Scenario s = scenario::loadScenario(opt.scenario_path, overrides);
+    sim::MjModelShared world;
+    if (s.mode == scenario::Mode::kDynamic) world = models.get(run::worldConfigFor(s));
+    run::Runner runner(s, model_dir, world);
+    m = runner.run(run::RunOptions{});
+    ran = true;
+    if (!m.completed) {
+      status = run::toInt(run::ExitCode::kAborted);
+      reason = m.abort_reason;
+    } else if (!m.expect_failures.empty()) {
+      status = run::toInt(run::ExitCode::kExpectFailed);
+      for (const auto& f : m.expect_failures) reason += (reason.empty() ? "" : "; ") + f;
+    }
+  } catch (const std::exception& e) {
+    status = run::toInt(run::ExitCode::kBadInput);
+    reason = e.what();
+  }
+  row += "," + std::to_string(status) + "," + csvField(reason);
+  if (!ran) {
+    row += std::string(17, ',');  // the metric columns stay empty
+    return row;
+  }
+  row += std::string(",") + (m.completed ? "true" : "false") + "," + m.end_reason;
+  row += "," + num(m.sim_time_s) + "," + std::to_string(m.control_steps);
+  row += "," + num(m.approach_duration_s) + "," + num(m.path_progress);
+  row += "," + num(m.rcm_error_m.max()) + "," + num(m.rcm_error_m.rms()) + "," + num(m.rcm_error_m.mean()) +
+         "," + num(m.rcm_error_m.stddev());
+  row += "," + num(m.path_error_m.max()) + "," + num(m.path_error_m.rms()) + "," +
+         num(m.path_error_m.mean()) + "," + num(m.path_error_m.stddev());
+  if (m.has_trocar) {
+    row += "," + num(m.trocar_force_n.max()) + "," + num(m.trocar_force_n.rms()) + "," +
+           num(m.trocar_displacement_m.max());
+  } else {
+    row += ",,,";
+  }
+  return row;
+}
+
+std::string commentLine(const SweepGrid& grid) {
+  return "# rcmsim sweep grid_points=" + std::to_string(grid.size());
+}
+
+}  // namespace
+
+std::string sweepCsvHeader(const SweepGrid& grid) {
+  std::string h = "point";
+  for (const auto& a : grid.axes()) h += "," + csvField(a.key);
+  return h + "," + kMetricColumns;
+}
+
+SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
+  const std::string model_dir = opt.model_dir.empty() ? run::findModelDir() : opt.model_dir;
+  ModelCache models(model_dir + "/world.xml.in");
+  const std::vector<long long> points = shardPoints(grid.size(), opt.shard_index, opt.shard_count);
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::max(1, std::min<int>(opt.jobs > 0 ? opt.jobs : hw, static_cast<int>(std::max<std::size_t>(1, points.size()))));
+
+  SweepSummary summary;
+  summary.csv_path = opt.out_dir + "/" + opt.csv_name;
+  const std::string partial_path = opt.out_dir + "/sweep.partial.csv";
+  std::FILE* partial = std::fopen(partial_path.c_str(), "w");
+  if (!partial) throw std::runtime_error(partial_path + ": cannot open for writing");
+  std::fprintf(partial, "%s\n%s\n", commentLine(grid).c_str(), sweepCsvHeader(grid).c_str());
+  std::fflush(partial);
+
+  std::vector<std::string> rows(points.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  long long done = 0, failed = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const bool tty = opt.progress && isatty(STDERR_FILENO);
+
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t slot = next.fetch_add(1);
+      if (slot >= points.size()) return;
+      std::string row = runPoint(grid, points[slot], opt, model_dir, models);
+      std::lock_guard<std::mutex> lock(mutex);
+      rows[slot] = row;
+      std::fprintf(partial, "%s\n", row.c_str());
+      std::fflush(partial);
+      ++done;
+      if (opt.progress) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double eta = done > 0 ? el / static_cast<double>(done) * static_cast<double>(points.size() - done) : 0.0;
+        std::fprintf(stderr, "%ssweep: %lld/%zu points done, %.1f s elapsed, ETA %.1f s%s", tty ? "\r" : "",
+                     done, points.size(), el, eta, tty ? "" : "\n");
+        std::fflush(stderr);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (opt.progress && tty) std::fprintf(stderr, "\n");
+  std::fclose(partial);
+
+  // the status is the first field after the values
+  const std::size_t status_field = 1 + grid.axes().size();
+  for (const auto& r : rows) {
+    std::size_t pos = 0;
+    for (std::size_t f = 0; f < status_field; ++f) pos = r.find(',', pos) + 1;
+    if (r.compare(pos, 2, "0,") != 0) ++failed;
+  }
+
+  std::string out = commentLine(grid) + "\n" + sweepCsvHeader(grid) + "\n";
+  for (const auto& r : rows) out += r + "\n";
+  run::writeFileAtomically(summary.csv_path, out);
+  std::remove(partial_path.c_str());
+  summary.points = static_cast<long long>(points.size());
+  summary.failed = failed;
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+void mergeSweepCsvs(const std::vector<std::string>& inputs, const std::string& output) {
+  if (inputs.empty()) throw std::runtime_error("sweep-merge: no input CSV files");
+  std::string comment, header;
+  std::map<long long, std::string> rows;
+  for (const auto& path : inputs) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot open");
+    std::string c, h, line;
+    if (!std::getline(in, c) || c.rfind("# rcmsim sweep grid_points=", 0) != 0) {
+      throw std::runtime_error(path + ": line 1: not an rcmsim sweep CSV (expected '# rcmsim sweep grid_points=N')");
+    }
+    if (!std::getline(in, h)) throw std::runtime_error(path + ": line 2: missing header");
+    if (comment.empty()) {
+      comment = c;
+      header = h;
+    } else if (c != comment || h != header) {
+      throw std::runtime_error(path + ": grid or header differs from " + inputs.front());
+    }
+    int line_no = 2;
+    while (std::getline(in, line)) {
+      ++line_no;
+      if (line.empty()) continue;
+      char* end = nullptr;
+      const long long p = std::strtoll(line.c_str(), &end, 10);
+      if (end == line.c_str() || *end != ',') {
+        throw std::runtime_error(path + ": line " + std::to_string(line_no) + ": no point index");
+      }
+      if (!rows.emplace(p, line).second) {
+        throw std::runtime_error(path + ": line " + std::to_string(line_no) + ": point " + std::to_string(p) + " appears twice");
+      }
+    }
+  }
+  const long long n = std::strtoll(comment.c_str() + std::string("# rcmsim sweep grid_points=").size(), nullptr, 10);
+  for (long long i = 0; i < n; ++i) {
+    if (!rows.count(i)) throw std::runtime_error("sweep-merge: point " + std::to_string(i) + " of " + std::to_string(n) + " is missing (a shard not given or not finished?)");
+  }
+  if (static_cast<long long>(rows.size()) != n) throw std::runtime_error("sweep-merge: points outside the grid");
+  std::string out = comment + "\n" + header + "\n";
+  for (const auto& [p, r] : rows) out += r + "\n";
+  run::writeFileAtomically(output, out);
+}
+
+}  // namespace rcmsim::app

@@ -1,0 +1,56 @@
+#include "rcmsim/app/video_observer.hpp"
+
+namespace rcmsim::app {
+
+PoseView::PoseView(sim::MjModelShared model)
+    : model_(std::move(model)), data_(mj_makeData(model_.get())), layout_(sim::resolveWorldLayout(model_.get())) {}
+
+mjData* PoseView::pose(const control::JointVector& q, double t_s) {
+  mjData* d = data_.get();
+  for (int i = 0; i < control::kArmDof; ++i) d->qpos[layout_.arm_qpos[i]] = q[i];
+  d->time = t_s;
+  mj_kinematics(model_.get(), d);
+  mj_comPos(model_.get(), d);
+  mj_camlight(model_.get(), d);
+  return d;
+}
+
+VideoObserver::VideoObserver(sim::MjModelShared model, const render::VideoConfig& config,
+                             const std::string& output_path,
+                             const std::vector<Eigen::Vector3d>& path_W, const Eigen::Vector3d& p_WR)
+    : model_(model), recorder_(model.get(), config, output_path), view_(model) {
+  recorder_.setReferencePath(path_W);
+  recorder_.setIncisionPoint(p_WR);
+}
+
+void VideoObserver::onStep(const run::StepSample& s) {
+  mjData* d = s.data ? s.data : view_.pose(*s.q, s.t_s);
+  render::OverlayState o;
+  o.t_s = s.t_s;
+  o.phase = control::toString(s.control->phase);
+  o.rcm_error_m = s.control->rcm_error_m;
+  o.path_error_m = s.path_error_m;
+  o.p_WT = s.control->p_WT;
+  recorder_.update(s.t_s, d, o);
+}
+
+render::VideoConfig videoConfigFor(const scenario::Scenario& s) {
+  render::VideoConfig v;
+  v.width = s.output.width;
+  v.height = s.output.height;
+  v.fps = s.output.fps;
+  v.side_by_side = s.output.side_by_side;
+  switch (s.output.camera) {
+    case scenario::CameraView::kOverview: v.camera = render::CameraSpec::named("overview"); break;
+    case scenario::CameraView::kIncision: v.camera = render::CameraSpec::named("incision"); break;
+    case scenario::CameraView::kFree: {
+      const auto& f = s.output.free_camera;
+      v.camera = render::CameraSpec::free({f.lookat.x(), f.lookat.y(), f.lookat.z()}, f.distance,
+                                          f.azimuth, f.elevation);
+      break;
+    }
+  }
+  return v;
+}
+
+}  // namespace rcmsim::app

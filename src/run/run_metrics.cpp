@@ -1,0 +1,134 @@
+#include "rcmsim/run/run_metrics.hpp"
+
+#include <cstdio>
+
+#include "rcmsim/run/json_writer.hpp"
+
+namespace rcmsim::run {
+namespace {
+
+void check(const std::optional<double>& limit, double measured, const char* key, const char* unit,
+           bool at_most, RunMetrics& m) {
+  if (!limit) return;
+  const bool ok = at_most ? measured <= *limit : measured >= *limit;
+  if (ok && m.reached_insertion) return;
+  char buf[256];
+  if (!m.reached_insertion) {
+    std::snprintf(buf, sizeof buf, "%s: the run never reached the insertion phase", key);
+  } else {
+    std::snprintf(buf, sizeof buf, "%s: measured %.6g %s %s expected %.6g %s", key, measured, unit,
+                  at_most ? ">" : "<", *limit, unit);
+  }
+  m.expect_failures.emplace_back(buf);
+}
+
+void stats(JsonWriter& w, const char* key, const RunningStats& s, bool all) {
+  w.key(key).beginObject();
+  if (all) {
+    w.key("mean").value(s.mean());
+    w.key("std").value(s.stddev());
+  }
+  w.key("rms").value(s.rms());
+  w.key("max").value(s.max());
+  w.endObject();
+}
+
+}  // namespace
+
+void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
+  m.expect_failures.clear();
+  m.expect_checked = e.rcm_error_max || e.rcm_error_rms || e.path_error_rms || e.path_error_std ||
+                     e.path_error_max || e.trocar_force_max || e.path_progress_min;
+  check(e.rcm_error_max, m.rcm_error_m.max(), "rcm_error_max", "m", true, m);
+  check(e.rcm_error_rms, m.rcm_error_m.rms(), "rcm_error_rms", "m", true, m);
+  check(e.path_error_rms, m.path_error_m.rms(), "path_error_rms", "m", true, m);
+  check(e.path_error_std, m.path_error_m.stddev(), "path_error_std", "m", true, m);
+  check(e.path_error_max, m.path_error_m.max(), "path_error_max", "m", true, m);
+  if (e.trocar_force_max && m.has_trocar) {
+    check(e.trocar_force_max, m.trocar_force_n.max(), "trocar_force_max", "N", true, m);
+  }
+  check(e.path_progress_min, m.path_progress, "path_progress_min", "", false, m);
+}
+
+std::string metricsToJson(const RunMetrics& m) {
+  JsonWriter w;
+  w.beginObject();
+  w.key("scenario").value(m.scenario);
+  w.key("mode").value(m.mode);
+  w.key("integration").value(m.integration);
+  w.key("completed").value(m.completed);
+  if (m.abort_reason.empty()) {
+    w.key("abort_reason").null();
+  } else {
+    w.key("abort_reason").value(m.abort_reason);
+  }
+  w.key("end_reason").value(m.end_reason);
+  w.key("sim_time_s").value(m.sim_time_s);
+  w.key("wall_time_s").value(m.wall_time_s);
+  w.key("realtime_factor").value(m.realtimeFactor());
+  w.key("control_steps").value(m.control_steps);
+  w.key("approach").beginObject();
+  w.key("duration_s").value(m.approach_duration_s);
+  w.key("final_tip_to_incision_m").value(m.approach_final_tip_to_incision_m);
+  w.key("completed").value(m.reached_insertion);
+  w.endObject();
+  w.key("insertion").beginObject();
+  w.key("duration_s").value(m.insertion_duration_s);
+  w.key("path_progress").value(m.path_progress);
+  w.key("samples").value(static_cast<long long>(m.rcm_error_m.count()));
+  stats(w, "rcm_error_m", m.rcm_error_m, true);
+  stats(w, "path_error_m", m.path_error_m, true);
+  if (m.has_trocar) {
+    stats(w, "trocar_force_n", m.trocar_force_n, false);
+    w.key("trocar_displacement_m").beginObject();
+    w.key("max").value(m.trocar_displacement_m.max());
+    w.endObject();
+  } else {
+    w.key("trocar_force_n").null();
+    w.key("trocar_displacement_m").null();
+  }
+  w.endObject();
+  w.key("expect").beginObject();
+  w.key("checked").value(m.expect_checked);
+  w.key("passed").value(m.expect_failures.empty());
+  w.key("failures").beginArray();
+  for (const auto& f : m.expect_failures) w.value(f);
+  w.endArray();
+  w.endObject();
+  w.endObject();
+  return w.str() + "\n";
+}
+
+std::string metricsSummary(const RunMetrics& m) {
+  char buf[1024];
+  std::string s;
+  std::snprintf(buf, sizeof buf, "%s (%s, %s): %s after %.3f s sim, %.3f s wall (%.1fx real time)\n",
+                m.scenario.c_str(), m.mode.c_str(), m.integration.c_str(),
+                m.completed ? m.end_reason.c_str() : ("ABORTED: " + m.abort_reason).c_str(),
+                m.sim_time_s, m.wall_time_s, m.realtimeFactor());
+  s += buf;
+  std::snprintf(buf, sizeof buf, "  approach : %.3f s, final tip-to-incision %.3g m\n",
+                m.approach_duration_s, m.approach_final_tip_to_incision_m);
+  s += buf;
+  std::snprintf(buf, sizeof buf,
+                "  insertion: %.3f s, path progress %.1f %%\n"
+                "  RCM error : max %.3g m, rms %.3g m, std %.3g m\n"
+                "  path error: max %.3g m, rms %.3g m, std %.3g m\n",
+                m.insertion_duration_s, 100.0 * m.path_progress, m.rcm_error_m.max(),
+                m.rcm_error_m.rms(), m.rcm_error_m.stddev(), m.path_error_m.max(),
+                m.path_error_m.rms(), m.path_error_m.stddev());
+  s += buf;
+  if (m.has_trocar) {
+    std::snprintf(buf, sizeof buf, "  trocar    : force max %.3g N, rms %.3g N; displacement max %.3g m\n",
+                  m.trocar_force_n.max(), m.trocar_force_n.rms(), m.trocar_displacement_m.max());
+    s += buf;
+  }
+  if (m.expect_checked) {
+    s += m.expect_failures.empty() ? "  expect    : all thresholds passed\n"
+                                   : "  expect    : FAILED\n";
+    for (const auto& f : m.expect_failures) s += "    - " + f + "\n";
+  }
+  return s;
+}
+
+}  // namespace rcmsim::run

@@ -1,0 +1,262 @@
+#include "rcmsim/run/runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "rcmsim/control/rcm_metrics.hpp"
+#include "rcmsim/description/urdf_loader.hpp"
+#include "rcmsim/run/model_paths.hpp"
+#include "rcmsim/run/timeseries_writer.hpp"
+#include "rcmsim/scenario/arm_check.hpp"
+#include "rcmsim/scenario/path_points.hpp"
+#include "rcmsim/sim/world_loader.hpp"
+
+namespace rcmsim::run {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// prints "[#####.....] 12.3/60.0 s insertion rcm 1.2e-05 m path 3.4e-06 m" over one line
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+  void update(double t, double t_end, const char* phase, double rcm, double path_err) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const int width = 30;
+    const double frac = t_end > 0 ? std::min(1.0, t / t_end) : 1.0;
+    const int fill = static_cast<int>(frac * width);
+    char bar[width + 1];
+    for (int i = 0; i < width; ++i) bar[i] = i < fill ? '#' : '.';
+    bar[width] = '\0';
+    std::fprintf(stderr, "\r[%s] %7.2f/%.2f s %-9s rcm %8.2e m path %8.2e m", bar, t, t_end, phase,
+                 rcm, std::isfinite(path_err) ? path_err : 0.0);
+    std::fflush(stderr);
+    printed_ = true;
+  }
+  void finish() {
+    if (printed_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  bool printed_{false};
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+control::ControllerConfig controllerConfigFor(const scenario::Scenario& s) {
+  control::ControllerConfig c;
+  c.lambda = s.control.lambda;
+  c.approach_gain = s.control.approach_gain;
+  c.beta = s.control.beta;
+  c.v_tissue = s.control.v_tissue;
+  c.approach_tolerance = s.control.approach_tolerance;
+  c.null_space = s.control.nullspace == scenario::NullspaceMethod::kSvd
+                     ? control::NullSpaceMethod::Svd
+                     : control::NullSpaceMethod::Analytic;
+  c.dls_max_damping = s.control.damping;
+  c.joint_limit_gain = s.control.joint_limit_gain;
+  return c;
+}
+
+sim::WorldConfig worldConfigFor(const scenario::Scenario& s) {
+  sim::WorldConfig w;
+  w.timestep = s.physics.timestep;
+  w.tool_length = s.tool.length;
+  w.tool_radius = s.tool.radius;
+  w.incision_W = s.trocar.position;
+  w.tissue_normal_W = s.trocar.normal;
+  w.trocar_stiffness = s.trocar.stiffness;
+  w.trocar_damping = s.trocar.damping;
+  w.trocar_normal_stiffness = s.trocar.normalStiffness();
+  w.trocar_normal_damping = s.trocar.normalDamping();
+  w.trocar_clearance = s.trocar.clearance;
+  w.q_initial = s.robot.initial_q;
+  return w;
+}
+
+Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::MjModelShared world)
+    : scenario_(s), model_dir_(model_dir.empty() ? findModelDir() : model_dir), world_(std::move(world)) {
+  // the arm, checked against the scenario (joint limits, reach)
+  arm_ = description::loadArmModelFromUrdf(model_dir_ + "/arm.urdf");
+  scenario::validateAgainstArm(scenario_, arm_);
+
+  // the controller on the reference path
+  control::Path path(scenario::pathPointsWorld(scenario_));
+  const control::ControllerConfig cfg = controllerConfigFor(scenario_);
+  cfg.validate();
+  stack_ = std::make_unique<control::ControlStack>(arm_, scenario_.toolModel(), std::move(path),
+                                                   scenario_.trocar.position, cfg);
+
+  // the plant
+  if (scenario_.mode == scenario::Mode::kDynamic) {
+    dynamic_ = std::make_unique<sim::DynamicPlant>(worldModel(), scenario_.control.period);
+    dynamic_->reset(scenario_.robot.initial_q);
+  } else {
+    kinematic_ = std::make_unique<control::KinematicPlant>(
+        arm_, scenario_.kinematic.integration == scenario::KinematicIntegration::kJoint
+                  ? control::PlantMode::Joint
+                  : control::PlantMode::Pose);
+    kinematic_->reset(scenario_.robot.initial_q);
+  }
+}
+
+Runner::~Runner() = default;
+
+sim::MjModelShared Runner::worldModel() {
+  if (!world_) {
+    world_ = sim::MjModelShared(sim::loadWorld(model_dir_ + "/world.xml.in", worldConfigFor(scenario_)));
+  }
+  return world_;
+}
+
+RunMetrics Runner::run(const RunOptions& opt) {
+  if (ran_) throw std::logic_error("Runner::run() may be called once");
+  ran_ = true;
+  const scenario::Scenario& s = scenario_;
+  const bool dynamic = dynamic_ != nullptr;
+
+  RunMetrics m;
+  m.scenario = s.name;
+  m.mode = scenario::toString(s.mode);
+  m.integration = dynamic ? "mujoco" : scenario::toString(s.kinematic.integration);
+  m.has_trocar = dynamic;
+
+  std::unique_ptr<TimeseriesWriter> csv;
+  if (!opt.out_dir.empty()) csv = std::make_unique<TimeseriesWriter>(opt.out_dir + "/timeseries.csv");
+
+  const double period = s.control.period;
+  const double t_end = opt.max_sim_time ? std::min(*opt.max_sim_time, s.duration) : s.duration;
+  // the last step index whose time is <= t_end (a tiny slack absorbs rounding of t_end/period)
+  const long long last_step = static_cast<long long>(std::floor(t_end / period + 1e-9));
+  const control::Path& path = stack_->path();
+  ProgressLine progress(opt.progress);
+
+  control::ControlStepResult res;
+  TimeseriesRow row;
+  control::JointVector q;
+  bool in_insertion = false;
+  double t_insertion_start = 0.0;
+  m.end_reason = "duration";
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  long long k = 0;
+  double t = 0.0;
+  for (;; ++k) {
+    t = static_cast<double>(k) * period;
+    q = dynamic ? dynamic_->q() : kinematic_->q();
+    stack_->step(q, res);
+
+    // phase bookkeeping: the approach ends the first step the controller is in insertion
+    if (!in_insertion && res.phase != control::Phase::Approach) {
+      in_insertion = true;
+      t_insertion_start = t;
+      m.reached_insertion = true;
+      m.approach_duration_s = t;
+      m.approach_final_tip_to_incision_m = res.tip_to_incision_m;
+    }
+
+    const double path_err = in_insertion ? path.distanceTo(res.p_WT) : kNaN;
+    const double force = dynamic ? dynamic_->trocarContactForce() : kNaN;
+    const double disp = dynamic ? dynamic_->trocarDisplacement() : kNaN;
+    if (in_insertion) {
+      m.rcm_error_m.add(res.rcm_error_m);
+      m.path_error_m.add(path_err);
+      if (dynamic) {
+        m.trocar_force_n.add(force);
+        m.trocar_displacement_m.add(disp);
+      }
+    }
+    m.path_progress = res.path_progress;
+
+    if (csv && k % s.output.log_every == 0) {
+      row.t_s = t;
+      row.phase = static_cast<int>(res.phase);
+      row.rcm_error_m = res.rcm_error_m;
+      row.path_error_m = path_err;
+      row.alignment_error = res.e1_norm;
+      row.tip_to_incision_m = res.tip_to_incision_m;
+      row.path_progress = res.path_progress;
+      row.p_WT = res.p_WT;
+      row.q_rad = q;
+      row.qd_cmd_rad_s = res.qd_cmd;
+      row.trocar_force_n = force;
+      row.trocar_displacement_m = disp;
+      row.status = static_cast<int>(res.status);
+      csv->write(row);
+    }
+    if (opt.observer) {
+      StepSample sample;
+      sample.t_s = t;
+      sample.control = &res;
+      sample.q = &q;
+      sample.path_error_m = path_err;
+      sample.trocar_force_n = force;
+      sample.trocar_displacement_m = disp;
+      sample.data = dynamic ? dynamic_->data() : nullptr;
+      opt.observer->onStep(sample);
+    }
+    progress.update(t, t_end, control::toString(res.phase), res.rcm_error_m, path_err);
+
+    // watchdog, on the state at t
+    char why[256];
+    if (in_insertion && !(res.rcm_error_m <= s.watchdog.rcm_error_limit)) {
+      std::snprintf(why, sizeof why, "watchdog: RCM error %.3g m exceeds watchdog.rcm_error_limit %.3g m at t = %.3f s",
+                    res.rcm_error_m, s.watchdog.rcm_error_limit, t);
+      m.abort_reason = why;
+      break;
+    }
+    if (dynamic && !(force <= s.watchdog.trocar_force_limit)) {
+      std::snprintf(why, sizeof why, "watchdog: trocar force %.3g N exceeds watchdog.trocar_force_limit %.3g N at t = %.3f s",
+                    force, s.watchdog.trocar_force_limit, t);
+      m.abort_reason = why;
+      break;
+    }
+    if (res.phase == control::Phase::Done) {
+      m.end_reason = "path_end";
+      break;
+    }
+    if (k >= last_step) break;
+
+    // the plant moves by one period
+    if (dynamic) {
+      const sim::StepStatus st = dynamic_->step(res.qd_cmd);
+      if (st == sim::StepStatus::kWarning) {
+        m.abort_reason = "MuJoCo warning: " + dynamic_->firstWarning();
+      } else if (st == sim::StepStatus::kNonFinite) {
+        m.abort_reason = "non-finite simulation state";
+      }
+    } else if (!kinematic_->step(res.qd_cmd, res.twist_E, period)) {
+      m.abort_reason = kinematic_->mode() == control::PlantMode::Pose
+                           ? "kinematic plant: inverse kinematics did not converge"
+                           : "kinematic plant: non-finite joint command";
+    }
+    if (!m.abort_reason.empty()) {
+      t = static_cast<double>(k + 1) * period;
+      ++k;
+      break;
+    }
+  }
+  progress.finish();
+  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.control_steps = k + 1;
+  m.sim_time_s = t;
+  m.insertion_duration_s = in_insertion ? t - t_insertion_start : 0.0;
+  m.completed = m.abort_reason.empty();
+  if (!m.completed) m.end_reason = "abort";
+  evaluateExpect(s.expect, m);
+  if (csv) csv->finish();
+  return m;
+}
+
+}  // namespace rcmsim::run

@@ -1,0 +1,1 @@
+# tests for rcmsim_app (command line)
