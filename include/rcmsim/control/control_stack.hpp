@@ -1,0 +1,114 @@
+// The per-step entry point: FK, task controller (alignment, approach/insertion, path) and mapping.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "rcmsim/control/alignment_task.hpp"
+#include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/control/controller_config.hpp"
+#include "rcmsim/control/joint_mapping.hpp"
+#include "rcmsim/control/kinematics.hpp"
+#include "rcmsim/control/path.hpp"
+#include "rcmsim/control/path_follower.hpp"
+
+namespace rcmsim::control {
+
+/// Phase of the task controller.
+enum class Phase {
+  Approach,   ///< tip outside: align the tool with R and bring the tip to R
+  Insertion,  ///< tip at or past R: follow the path about the pivot
+  Done,       ///< the path's end was reached: hold alignment, tip velocity zero
+};
+
+/// Status of one step. Every status gives finite outputs.
+enum class ControlStatus {
+  Ok,                    ///< normal step
+  TipAtIncision,         ///< insertion with |TR| < min_insertion_depth: axial tip motion only
+  TipBesideAxis,         ///< insertion with |a.TR| < min_axial_cosine |TR|: alignment only
+  MisalignmentTooLarge,  ///< angle(a, u) > max_misalignment (a.u >= 0): zero command (hold)
+  ToolPointsAway,        ///< a.u < 0 (includes the unstable a = -u): zero command (hold)
+  FlangeAtIncision,      ///< |ER| ~ 0: u undefined, zero command (hold)
+  NonFiniteInput,        ///< q not finite: zero command
+  NumericalFailure,      ///< a non-finite intermediate value: zero command
+};
+
+/// Returns a short name of the phase ("approach", "insertion", "done").
+const char* toString(Phase phase);
+/// Returns a short name of the status ("ok", "tip_at_incision", ...).
+const char* toString(ControlStatus status);
+
+/// Outputs of ControlStack::step(), all finite.
+struct ControlStepResult {
+  JointVector qd_cmd{JointVector::Zero()};      ///< rad/s, joint velocity command
+  Twist twist_E{Twist::Zero()};                 ///< [m/s; rad/s], flange twist in the flange frame
+  Phase phase{Phase::Approach};                 ///< phase after this step's switching logic
+  ControlStatus status{ControlStatus::Ok};      ///< see ControlStatus
+  double e1_norm{0.0};                          ///< 1, |a x u|
+  double rcm_error_m{0.0};                      ///< m, distance from p_WR to the tool axis line
+  double path_error_m{0.0};                     ///< m, |d| from the windowed search
+  double path_progress{0.0};                    ///< 1, in [0, 1], never decreasing
+  double tip_to_incision_m{0.0};                ///< m, |TR|
+  double velocity_scale{1.0};                   ///< 1, uniform joint-velocity scale applied
+  double damping{0.0};                          ///< DLS damping mu used
+  Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};  ///< m, tool tip in the world
+  Eigen::Vector3d v_t_W{Eigen::Vector3d::Zero()};  ///< m/s, tip velocity asked of the insertion
+};
+
+/// Task-priority RCM controller (Dahroug et al.) plus joint mapping, for a 7-DOF arm holding a
+/// straight tool. Per step, with E the flange frame, T the tip, R the (nominal, fixed) incision
+/// point and a the tool axis in E:
+///   tau  = tau1 + N tau2,   tau1 = -lambda L^+ e1   (AlignmentTask, first priority)
+///   tau2 = ApproachTask (Approach) | InsertionTask(v_t) (Insertion) | 0 (Done)
+///   v_t  = PathFollower (alpha K_s + beta d), rotated into E
+///   qd   = JointMapping(J_E, tau, q)
+/// The phase switches Approach -> Insertion when |TR| < approach_tolerance, and Insertion ->
+/// Done at the path's end. Guards (see ControlStatus) never produce NaN. The path must start at
+/// the incision point and enter along the tool axis (the tip cannot move sideways at the pivot).
+/// step() allocates nothing.
+class ControlStack {
+ public:
+  /// Builds the stack; validates arm, tool and config (throws std::invalid_argument).
+  ControlStack(const ArmModel& arm, const ToolModel& tool, Path path,
+               const Eigen::Vector3d& p_WR, const ControllerConfig& config);
+  ControlStack(const ControlStack&) = delete;
+  ControlStack& operator=(const ControlStack&) = delete;
+
+  /// Returns to the approach phase at the path start.
+  void reset();
+
+  /// Runs one control step from the measured joint positions q (rad) and fills `out`.
+  void step(const JointVector& q, ControlStepResult& out);
+
+  /// Returns the current phase.
+  Phase phase() const { return phase_; }
+  /// Returns the incision point the controller targets (m, world).
+  const Eigen::Vector3d& incisionPoint() const { return p_WR_; }
+  /// Returns the path.
+  const Path& path() const { return path_; }
+  /// Returns the configuration.
+  const ControllerConfig& config() const { return config_; }
+  /// Returns the arm model.
+  const ArmModel& arm() const { return arm_; }
+  /// Returns the tool model.
+  const ToolModel& tool() const { return tool_; }
+  /// Returns the alignment data of the last step (flange frame).
+  const AlignmentTaskData& alignment() const { return align_; }
+
+ private:
+  void hold(ControlStatus status, ControlStepResult& out);
+
+  ArmModel arm_;
+  ToolModel tool_;
+  Path path_;
+  Eigen::Vector3d p_WR_;
+  ControllerConfig config_;
+  JointMappingSettings mapping_;
+  PathFollower follower_;
+  Phase phase_{Phase::Approach};
+  KinematicsData kin_{};
+  ArmJacobian J_E_{ArmJacobian::Zero()};
+  AlignmentTaskData align_{};
+  PathFollowerOutput path_out_{};
+};
+
+}  // namespace rcmsim::control

@@ -1,0 +1,40 @@
+// Configuration of the RCM task controller and its joint mapping (plain struct, SI units).
+#pragma once
+
+namespace rcmsim::control {
+
+/// How the alignment task's pseudo-inverse and null-space projector are computed. Both give the
+/// same numbers (to about 1e-15); Svd is the reference variant kept for benchmarks and tests.
+enum class NullSpaceMethod {
+  Analytic,  ///< closed forms: L^+ = L^T (L L^T + a a^T)^-1 and N = K K^T from a 4-column basis
+  Svd,       ///< JacobiSVD of L: rank-aware pseudo-inverse and N = I - V_r V_r^T
+};
+
+/// Gains, tolerances and guard thresholds of ControlStack. The defaults are the paper's
+/// experiment (control period 0.1 s): lambda 10, approach gain 0.3, beta -10, v_tissue 3 mm/s,
+/// approach tolerance 0.1 mm. With lambda*dt = 1 and beta*dt = -1 those gains are dead-beat for
+/// an Euler step; for a 1 kHz dynamic loop choose gains for the actuators instead.
+struct ControllerConfig {
+  double lambda{10.0};               ///< 1/s, alignment task gain (e1 decays as exp(-lambda t))
+  double approach_gain{0.3};         ///< 1/s, tip-to-incision point tracking gain (approach)
+  double beta{-10.0};                ///< 1/s, path error gain, must be < 0 (v_t = alpha K_s + beta d)
+  double v_tissue{0.003};            ///< m/s, tip speed along the path during insertion
+  double approach_tolerance{1e-4};   ///< m, |TR| below which the approach ends
+  double path_end_tolerance{1e-4};   ///< m, arc length to the path end below which it is Done
+  double min_insertion_depth{1e-3};  ///< m, |TR| below which only axial tip motion is commanded
+  double min_axial_cosine{0.1};      ///< 1, |a.TR|/|TR| below which the insertion twist is refused
+  double max_misalignment{1.0};      ///< rad, angle between a and u above which the arm holds
+  NullSpaceMethod null_space{NullSpaceMethod::Analytic};  ///< how L^+ and its projector are made
+  double svd_rank_tolerance{1e-9};   ///< 1, singular values below this * sigma_max count as zero
+  double dls_max_damping{0.05};      ///< m (mixed units of J), damping at a singular configuration
+  double dls_sigma_threshold{0.05};  ///< m, smallest singular value of J_E below which damping starts
+  double joint_limit_gain{0.2};      ///< 1/s, self-motion gain pulling joints to mid-range
+  int path_window_segments{16};      ///< 1, segments searched ahead of the current one per step
+  double path_jump_distance{0.005};  ///< m, window distance above which a global search is done
+
+  /// Throws std::invalid_argument naming the field, the value and the expectation, e.g.
+  /// "controller.beta: 3 must be < 0 1/s".
+  void validate() const;
+};
+
+}  // namespace rcmsim::control

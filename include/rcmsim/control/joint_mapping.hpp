@@ -1,0 +1,42 @@
+// Maps a flange twist to joint velocities: damped pseudo-inverse, self-motion, velocity limits.
+#pragma once
+
+#include "rcmsim/control/arm_model.hpp"
+
+namespace rcmsim::control {
+
+/// Settings of JointMapping (see ControllerConfig for the defaults used by ControlStack).
+struct JointMappingSettings {
+  double max_damping{0.05};      ///< m, DLS damping mu0 when J is singular
+  double sigma_threshold{0.05};  ///< m, smallest singular value of J below which damping starts
+  double joint_limit_gain{0.2};  ///< 1/s, self-motion gain towards the joints' mid-range
+};
+
+/// Diagnostics of one mapping.
+struct JointMappingResult {
+  double sigma_min{0.0};  ///< smallest singular value of J_E (mixed units)
+  double damping{0.0};    ///< mu used (0 when far from singular)
+  double scale{1.0};      ///< uniform velocity scale in (0, 1]; < 1 when a limit bound
+  bool finite{true};      ///< false when J or the twist was not finite (qd set to zero)
+};
+
+/// Joint mapping of the task controller's flange twist tau = [v_E; w_E] (flange frame):
+///   qd = J^# tau + (I - J^# J) qd0,   J^# = J^T (J J^T + mu^2 I)^-1,
+///   mu^2 = mu0^2 (1 - (sigma_min/sigma_thr)^2) if sigma_min < sigma_thr, else 0,
+///   qd0_i = -k_lim (q_i - (q_min,i + q_max,i)/2)   (pull towards mid-range, in the self-motion),
+///   then qd <- s qd with s = min(1, min_i qd_max,i / |qd_i|)   (uniform scaling).
+/// Far from singularities mu = 0, so J qd = s tau exactly. Uniform scaling keeps the RCM: the
+/// velocity of every tool point is linear in qd, so the lateral velocity at the incision point
+/// becomes s * 0 = 0, and the tip just slows down along the same direction; clipping joints
+/// one by one would change the twist's direction and make the shaft slide sideways. Damping
+/// (mu > 0) trades exactness for bounded joint speeds near singularities. No allocation.
+class JointMapping {
+ public:
+  /// Fills qd (rad/s) from the flange Jacobian J_E, the twist tau_E, the joint positions q (rad)
+  /// and the arm's limits; returns the diagnostics.
+  static JointMappingResult map(const ArmModel& model, const ArmJacobian& J_E, const Twist& tau_E,
+                                const JointVector& q, const JointMappingSettings& settings,
+                                JointVector& qd);
+};
+
+}  // namespace rcmsim::control

@@ -1,0 +1,54 @@
+#include "rcmsim/control/controller_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace rcmsim::control {
+namespace {
+
+[[noreturn]] void fail(const char* field, double value, const char* expectation) {
+  std::ostringstream os;
+  os << "controller." << field << ": " << value << " must be " << expectation;
+  throw std::invalid_argument(os.str());
+}
+
+void positive(const char* field, double value, const char* unit) {
+  if (!std::isfinite(value) || !(value > 0.0)) fail(field, value, (std::string("> 0 ") + unit).c_str());
+}
+
+void nonNegative(const char* field, double value, const char* unit) {
+  if (!std::isfinite(value) || !(value >= 0.0)) fail(field, value, (std::string(">= 0 ") + unit).c_str());
+}
+
+}  // namespace
+
+void ControllerConfig::validate() const {
+  positive("lambda", lambda, "1/s");
+  positive("approach_gain", approach_gain, "1/s");
+  if (!std::isfinite(beta) || !(beta < 0.0)) fail("beta", beta, "< 0 1/s");
+  positive("v_tissue", v_tissue, "m/s");
+  positive("approach_tolerance", approach_tolerance, "m");
+  positive("path_end_tolerance", path_end_tolerance, "m");
+  nonNegative("min_insertion_depth", min_insertion_depth, "m");
+  if (!std::isfinite(min_axial_cosine) || !(min_axial_cosine > 0.0 && min_axial_cosine < 1.0)) {
+    fail("min_axial_cosine", min_axial_cosine, "in (0, 1)");
+  }
+  if (!std::isfinite(max_misalignment) || !(max_misalignment > 0.0 && max_misalignment < 1.5)) {
+    fail("max_misalignment", max_misalignment, "in (0, 1.5) rad (below pi/2, where L loses rank)");
+  }
+  if (null_space != NullSpaceMethod::Analytic && null_space != NullSpaceMethod::Svd) {
+    fail("null_space", static_cast<double>(static_cast<int>(null_space)), "Analytic or Svd");
+  }
+  if (!std::isfinite(svd_rank_tolerance) || !(svd_rank_tolerance > 0.0 && svd_rank_tolerance < 1.0)) {
+    fail("svd_rank_tolerance", svd_rank_tolerance, "in (0, 1)");
+  }
+  nonNegative("dls_max_damping", dls_max_damping, "m");
+  positive("dls_sigma_threshold", dls_sigma_threshold, "m");
+  nonNegative("joint_limit_gain", joint_limit_gain, "1/s");
+  if (path_window_segments < 1) fail("path_window_segments", path_window_segments, ">= 1");
+  positive("path_jump_distance", path_jump_distance, "m");
+}
+
+}  // namespace rcmsim::control

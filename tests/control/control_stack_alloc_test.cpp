@@ -1,0 +1,81 @@
+// One full control step (FK, alignment, phase logic, path step, joint mapping) and one plant
+// step allocate nothing: global operator new is replaced in this test binary to count calls.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "closed_loop_support.hpp"
+
+// GCC 12 reports the free() of a replaced operator delete as mismatched with the replaced
+// operator new once both are inlined into one caller; the pair is matched (malloc/free).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rcmsim::control {
+namespace {
+
+class AllocationTest : public ::testing::TestWithParam<std::tuple<NullSpaceMethod, PlantMode>> {};
+
+TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
+  const ArmModel arm = test::loadArm();
+  const ToolModel tool = test::defaultTool();
+  const Eigen::Vector3d p_WR = test::defaultIncision();
+  ControllerConfig cfg;
+  cfg.null_space = std::get<0>(GetParam());
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));
+  ControlStack stack(arm, tool, Path(test::replicationPathPoints(p_WR, a_W)), p_WR, cfg);
+  KinematicPlant plant(arm, std::get<1>(GetParam()));
+  plant.reset(test::defaultQ());
+  ControlStepResult out;
+  int phases_seen[3] = {0, 0, 0};
+  int steps = 0;
+  const long before = g_allocations.load();
+  for (; steps < 1000; ++steps) {
+    stack.step(plant.q(), out);
+    ++phases_seen[static_cast<int>(out.phase)];
+    if (out.phase == Phase::Done && phases_seen[2] > 5) break;
+    plant.step(out.qd_cmd, out.twist_E, 0.1);
+  }
+  const long after = g_allocations.load();
+  std::printf("%d steps (approach %d, insertion %d, done %d): %ld allocations\n", steps, phases_seen[0],
+              phases_seen[1], phases_seen[2], after - before);
+  EXPECT_EQ(after - before, 0);
+  EXPECT_GT(phases_seen[0], 0);
+  EXPECT_GT(phases_seen[1], 0);
+  EXPECT_GT(phases_seen[2], 0);
+}
+
+TEST(AllocationCounter, CountsAllocations) {
+  // the counter works: a vector allocation is seen
+  const long before = g_allocations.load();
+  std::vector<double>* v = new std::vector<double>(100, 1.0);
+  const long after = g_allocations.load();
+  delete v;
+  EXPECT_GE(after - before, 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, AllocationTest,
+                         ::testing::Combine(::testing::Values(NullSpaceMethod::Analytic, NullSpaceMethod::Svd),
+                                            ::testing::Values(PlantMode::Joint, PlantMode::Pose)));
+
+}  // namespace
+}  // namespace rcmsim::control

@@ -1,0 +1,243 @@
+#include "rcmsim/control/control_stack.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "closed_loop_support.hpp"
+
+namespace rcmsim::control {
+namespace {
+
+bool allFinite(const ControlStepResult& o) {
+  return o.qd_cmd.allFinite() && o.twist_E.allFinite() && std::isfinite(o.e1_norm) &&
+         std::isfinite(o.rcm_error_m) && std::isfinite(o.path_error_m) &&
+         std::isfinite(o.path_progress) && o.p_WT.allFinite() && o.v_t_W.allFinite();
+}
+
+Path shortPath(const Eigen::Vector3d& p_WR) { return Path({p_WR, p_WR + Eigen::Vector3d(0, 0, -0.02)}); }
+
+class ControlStackTest : public ::testing::Test {
+ protected:
+  ArmModel arm = test::loadArm();
+  ToolModel tool = test::defaultTool();
+  Eigen::Vector3d p_WR = test::defaultIncision();
+  ControllerConfig cfg;
+};
+
+TEST_F(ControlStackTest, AlignmentErrorDecaysAtRateLambdaDuringTheApproach) {
+  // a short period makes the Euler step close to the continuous law de1/dt = -lambda e1
+  const double dt = 0.001;
+  ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Joint);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(stack, plant, test::defaultQ(), dt, 500, log));
+  const double e0 = log.front().out.e1_norm;
+  ASSERT_GT(e0, 0.1);  // about 10 degrees misaligned at the default q
+  int checked = 0;
+  for (std::size_t k = 10; k < log.size(); ++k) {
+    const ControlStepResult& o = log[k].out;
+    ASSERT_TRUE(allFinite(o)) << "step " << k;
+    ASSERT_EQ(o.phase, Phase::Approach);
+    ASSERT_EQ(o.status, ControlStatus::Ok);
+    const double rate = -std::log(o.e1_norm / e0) / (static_cast<double>(k) * dt);
+    EXPECT_NEAR(rate / cfg.lambda, 1.0, 0.01) << "step " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  // the tip approaches: |TR| decreases at every step once aligned
+  for (std::size_t k = 100; k < log.size(); ++k) {
+    EXPECT_LT(log[k].out.tip_to_incision_m, log[k - 1].out.tip_to_incision_m);
+  }
+}
+
+TEST_F(ControlStackTest, DeadBeatAlignmentAtThePapersPeriod) {
+  ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Pose);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(stack, plant, test::defaultQ(), 0.1, 3, log));
+  // lambda * dt = 1: the first-order part of e1 is cancelled in one step
+  EXPECT_LT(log[1].out.e1_norm, 0.02 * log[0].out.e1_norm);
+  EXPECT_LT(log[2].out.e1_norm, 0.02 * log[1].out.e1_norm);
+}
+
+TEST_F(ControlStackTest, AnalyticAndSvdVariantsGiveTheSameCommands) {
+  ControllerConfig svd = cfg;
+  svd.null_space = NullSpaceMethod::Svd;
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));
+  ControlStack s1(arm, tool, Path(test::replicationPathPoints(p_WR, a_W)), p_WR, cfg);
+  ControlStack s2(arm, tool, Path(test::replicationPathPoints(p_WR, a_W)), p_WR, svd);
+  KinematicPlant plant(arm, PlantMode::Pose);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(s1, plant, test::defaultQ(), 0.1, 400, log));
+  int insertion = 0;
+  for (const test::StepRecord& r : log) {
+    ControlStepResult o2;
+    s2.step(r.q, o2);
+    ASSERT_EQ(o2.phase, r.out.phase);
+    EXPECT_LT((o2.qd_cmd - r.out.qd_cmd).norm(), 1e-10 * (1.0 + r.out.qd_cmd.norm()));
+    if (r.out.phase == Phase::Insertion) ++insertion;
+  }
+  EXPECT_GT(insertion, 100);
+}
+
+TEST_F(ControlStackTest, PhasesAndProgressAreMonotone) {
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));
+  ControlStack stack(arm, tool, Path(test::replicationPathPoints(p_WR, a_W)), p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Pose);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(stack, plant, test::defaultQ(), 0.1, 2000, log));
+  int phase = 0;
+  double progress = 0.0;
+  for (const test::StepRecord& r : log) {
+    ASSERT_TRUE(allFinite(r.out));
+    ASSERT_GE(static_cast<int>(r.out.phase), phase);
+    ASSERT_GE(r.out.path_progress, progress);
+    phase = static_cast<int>(r.out.phase);
+    progress = r.out.path_progress;
+    if (r.out.phase == Phase::Insertion && r.out.tip_to_incision_m > 2e-3) {
+      EXPECT_EQ(r.out.status, ControlStatus::Ok);
+    }
+  }
+  EXPECT_EQ(log.back().out.phase, Phase::Done);
+  EXPECT_NEAR(log.back().out.path_progress, 1.0, 1e-9);
+  EXPECT_EQ(log.back().out.v_t_W.norm(), 0.0);
+}
+
+TEST_F(ControlStackTest, SharpCornersAreFollowedToTheEndWithTheArm) {
+  // entry along the tool axis, then three 90-degree corners, each leg sampled every 0.5 mm
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));
+  Eigen::Vector3d b1, b2;
+  test::lateralFrame(a_W, b1, b2);
+  const Eigen::Vector3d c[] = {p_WR, p_WR + 0.03 * a_W, p_WR + 0.03 * a_W + 0.006 * b1,
+                               p_WR + 0.03 * a_W + 0.006 * b1 + 0.006 * b2,
+                               p_WR + 0.024 * a_W + 0.006 * b1 + 0.006 * b2};
+  std::vector<Eigen::Vector3d> pts{c[0]};
+  for (int leg = 0; leg < 4; ++leg) {
+    const int n = static_cast<int>(std::lround((c[leg + 1] - c[leg]).norm() / 5e-4));
+    for (int i = 1; i <= n; ++i) pts.push_back(c[leg] + (c[leg + 1] - c[leg]) * (double(i) / n));
+  }
+  const Path path(pts);
+  ControlStack stack(arm, tool, path, p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Pose);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(stack, plant, test::defaultQ(), 0.1, 3000, log));
+  ASSERT_EQ(log.back().out.phase, Phase::Done);
+  int stalled = 0, max_stalled = 0, insertion = 0;
+  double progress = 0.0, max_rcm = 0.0;
+  for (const test::StepRecord& r : log) {
+    ASSERT_TRUE(allFinite(r.out));
+    if (r.out.phase != Phase::Insertion) continue;
+    ++insertion;
+    stalled = (r.out.path_progress > progress) ? 0 : stalled + 1;
+    max_stalled = std::max(max_stalled, stalled);
+    progress = r.out.path_progress;
+    max_rcm = std::max(max_rcm, r.out.rcm_error_m);
+  }
+  std::printf("corners with the arm: %d insertion steps, longest pause %d steps, max RCM %.3f um\n",
+              insertion, max_stalled, max_rcm * 1e6);
+  EXPECT_LE(max_stalled, 2);
+  EXPECT_LT(insertion, path.length() / (cfg.v_tissue * 0.1) + 20);
+  EXPECT_LT(max_rcm, 1e-6);
+}
+
+// ---- guards: each a documented status and finite, zero or reduced outputs
+
+TEST_F(ControlStackTest, NonFiniteJointsHold) {
+  ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);
+  JointVector q = test::defaultQ();
+  q[3] = std::numeric_limits<double>::quiet_NaN();
+  ControlStepResult o;
+  stack.step(q, o);
+  EXPECT_EQ(o.status, ControlStatus::NonFiniteInput);
+  EXPECT_EQ(o.qd_cmd.norm(), 0.0);
+  EXPECT_TRUE(allFinite(o));
+}
+
+TEST_F(ControlStackTest, ToolPointingAwayHolds) {
+  KinematicsData kin;
+  forwardKinematics(arm, test::defaultQ(), kin);
+  const Eigen::Vector3d a_W = toolAxisWorld(kin, tool);
+  const Eigen::Vector3d behind = kin.X_WF.translation() - 0.1 * a_W;  // a = -u exactly
+  ControlStack stack(arm, tool, shortPath(behind), behind, cfg);
+  ControlStepResult o;
+  stack.step(test::defaultQ(), o);
+  EXPECT_EQ(o.status, ControlStatus::ToolPointsAway);
+  EXPECT_LT(o.e1_norm, 1e-12);  // the unstable equilibrium e1 = 0
+  EXPECT_EQ(o.qd_cmd.norm(), 0.0);
+  EXPECT_TRUE(allFinite(o));
+}
+
+TEST_F(ControlStackTest, LargeMisalignmentHolds) {
+  KinematicsData kin;
+  forwardKinematics(arm, test::defaultQ(), kin);
+  Eigen::Vector3d b1, b2;
+  test::lateralFrame(toolAxisWorld(kin, tool), b1, b2);
+  const Eigen::Vector3d aside = kin.X_WF.translation() + 0.1 * b1 + 0.01 * toolAxisWorld(kin, tool);
+  ControlStack stack(arm, tool, shortPath(aside), aside, cfg);
+  ControlStepResult o;
+  stack.step(test::defaultQ(), o);
+  EXPECT_EQ(o.status, ControlStatus::MisalignmentTooLarge);
+  EXPECT_EQ(o.qd_cmd.norm(), 0.0);
+  EXPECT_TRUE(allFinite(o));
+}
+
+TEST_F(ControlStackTest, FlangeAtIncisionHolds) {
+  KinematicsData kin;
+  forwardKinematics(arm, test::defaultQ(), kin);
+  const Eigen::Vector3d at_flange = kin.X_WF.translation();
+  ControlStack stack(arm, tool, shortPath(at_flange), at_flange, cfg);
+  ControlStepResult o;
+  stack.step(test::defaultQ(), o);
+  EXPECT_EQ(o.status, ControlStatus::FlangeAtIncision);
+  EXPECT_TRUE(allFinite(o));
+}
+
+TEST_F(ControlStackTest, IncisionBesideTheTipGivesAlignmentOnly) {
+  // R beside the tip (a . TR = 0) while the approach is declared done
+  KinematicsData kin;
+  forwardKinematics(arm, test::defaultQ(), kin);
+  Eigen::Vector3d b1, b2;
+  test::lateralFrame(toolAxisWorld(kin, tool), b1, b2);
+  const Eigen::Vector3d beside = toolTipWorld(kin, tool) + 0.05 * b1;
+  ControllerConfig c = cfg;
+  c.approach_tolerance = 0.1;
+  ControlStack stack(arm, tool, shortPath(beside), beside, c);
+  ControlStepResult o;
+  stack.step(test::defaultQ(), o);
+  EXPECT_EQ(o.phase, Phase::Insertion);
+  EXPECT_EQ(o.status, ControlStatus::TipBesideAxis);
+  EXPECT_TRUE(allFinite(o));
+  EXPECT_LT((o.twist_E - stack.alignment().tau1).norm(), 1e-15);  // tau2 = 0
+}
+
+TEST_F(ControlStackTest, TipAtIncisionCommandsAxialMotionOnly) {
+  // the tip exactly at R at the start of the insertion: |TR| = 0
+  KinematicsData kin;
+  forwardKinematics(arm, test::defaultQ(), kin);
+  const Eigen::Vector3d tip = toolTipWorld(kin, tool);
+  const Eigen::Vector3d a_W = toolAxisWorld(kin, tool);
+  ControlStack stack(arm, tool, Path({tip, tip + 0.01 * a_W}), tip, cfg);
+  ControlStepResult o;
+  stack.step(test::defaultQ(), o);
+  EXPECT_EQ(o.phase, Phase::Insertion);
+  EXPECT_EQ(o.status, ControlStatus::TipAtIncision);
+  EXPECT_TRUE(allFinite(o));
+  EXPECT_NEAR(o.twist_E.head<3>().norm(), cfg.v_tissue, 1e-12);  // along the axis, at v_tissue
+  EXPECT_NEAR(o.twist_E[2], cfg.v_tissue, 1e-12);
+  EXPECT_LT(o.twist_E.tail<3>().norm(), 1e-12);
+}
+
+TEST_F(ControlStackTest, ConstructorValidates) {
+  ControllerConfig bad = cfg;
+  bad.beta = 1.0;
+  EXPECT_THROW(ControlStack(arm, tool, shortPath(p_WR), p_WR, bad), std::invalid_argument);
+  EXPECT_THROW(ControlStack(arm, tool, shortPath(p_WR), Eigen::Vector3d(NAN, 0, 0), cfg),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rcmsim::control

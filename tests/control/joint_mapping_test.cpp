@@ -1,0 +1,125 @@
+#include "rcmsim/control/joint_mapping.hpp"
+
+#include <gtest/gtest.h>
+
+#include "control_test_support.hpp"
+#include "rcmsim/control/insertion_task.hpp"
+#include "rcmsim/control/kinematics.hpp"
+
+namespace rcmsim::control {
+namespace {
+
+class JointMappingTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    arm = test::loadArm();
+    q = test::defaultQ();
+    forwardKinematics(arm, q, kin);
+    flangeJacobianFlange(arm, kin, J);
+  }
+  // insertion geometry in the flange frame: tool along z, tip 30 mm past R
+  Twist insertionTwist(const Eigen::Vector3d& v_t) const {
+    InsertionStatus st;
+    return InsertionTask::twist(v_t, ER - ET, ET, a, 1e-3, 0.1, st);
+  }
+  static Eigen::Vector3d lateralAtR(const Twist& tau, const Eigen::Vector3d& ER, const Eigen::Vector3d& a) {
+    const Eigen::Vector3d v_R = tau.head<3>() + tau.tail<3>().cross(ER);
+    return v_R - a.dot(v_R) * a;
+  }
+  ArmModel arm;
+  JointVector q;
+  KinematicsData kin;
+  ArmJacobian J;
+  const Eigen::Vector3d a{0, 0, 1};
+  const Eigen::Vector3d ET{0, 0, 0.2};
+  const Eigen::Vector3d ER{0, 0, 0.17};
+};
+
+TEST_F(JointMappingTest, JointVelocitiesRealiseTheTwistWhenNoLimitBinds) {
+  auto rng = test::seededRng(601);
+  JointMappingSettings s;
+  for (int trial = 0; trial < 20; ++trial) {
+    Twist tau;
+    tau.head<3>() = test::randomVector(rng, 0.01);
+    tau.tail<3>() = test::randomVector(rng, 0.1);
+    JointVector qd;
+    const JointMappingResult r = JointMapping::map(arm, J, tau, q, s, qd);
+    ASSERT_EQ(r.damping, 0.0) << "sigma_min " << r.sigma_min;
+    ASSERT_EQ(r.scale, 1.0);
+    EXPECT_LT((J * qd - tau).norm(), test::Tol::kExact * tau.norm()) << "trial " << trial;
+  }
+}
+
+TEST_F(JointMappingTest, SelfMotionPullsTowardsMidRangeWithoutChangingTheTwist) {
+  JointMappingSettings with, without;
+  without.joint_limit_gain = 0.0;
+  with.joint_limit_gain = 1.0;
+  const Twist tau = Twist::Zero();
+  JointVector qd0, qd1;
+  JointMapping::map(arm, J, tau, q, without, qd0);
+  JointMapping::map(arm, J, tau, q, with, qd1);
+  EXPECT_EQ(qd0.norm(), 0.0);
+  EXPECT_GT(qd1.norm(), 1e-3);
+  EXPECT_LT((J * qd1).norm(), 1e-13);
+  // the self-motion reduces the distance to mid-range (first order)
+  const JointVector mid = 0.5 * (arm.lowerLimits() + arm.upperLimits());
+  EXPECT_LT((q - mid).dot(qd1), 0.0);
+}
+
+TEST_F(JointMappingTest, UniformScalingKeepsTheShaftFromSlidingAtR) {
+  JointMappingSettings s;
+  const Twist tau = insertionTwist(Eigen::Vector3d(0.8, -0.5, 0.3));  // far too fast
+  ASSERT_LT(lateralAtR(tau, ER, a).norm(), 1e-12 * tau.norm());
+  JointVector qd;
+  const JointMappingResult r = JointMapping::map(arm, J, tau, q, s, qd);
+  ASSERT_LT(r.scale, 0.5);
+  double worst = 0.0;
+  for (int i = 0; i < kArmDof; ++i) worst = std::max(worst, std::abs(qd[i]) / arm.joints[i].qd_max);
+  EXPECT_NEAR(worst, 1.0, 1e-12);
+  const Twist realised = J * qd;
+  EXPECT_LT((realised - r.scale * tau).norm(), test::Tol::kExact * tau.norm());
+  EXPECT_LT(lateralAtR(realised, ER, a).norm(), test::Tol::kExact * realised.norm());
+}
+
+TEST_F(JointMappingTest, PerJointClippingWouldMakeTheShaftSlide) {
+  // negative control for the test above: clipping each joint separately breaks the RCM
+  JointMappingSettings s;
+  s.joint_limit_gain = 0.0;
+  const Twist tau = insertionTwist(Eigen::Vector3d(0.8, -0.5, 0.3));
+  JointVector qd;
+  const JointMappingResult r = JointMapping::map(arm, J, tau, q, s, qd);
+  JointVector unscaled = qd / r.scale;
+  for (int i = 0; i < kArmDof; ++i) {
+    unscaled[i] = std::clamp(unscaled[i], -arm.joints[i].qd_max, arm.joints[i].qd_max);
+  }
+  const Twist realised = J * unscaled;
+  EXPECT_GT(lateralAtR(realised, ER, a).norm(), 1e-3 * realised.norm());
+}
+
+TEST_F(JointMappingTest, DampedAndFiniteAtASingularConfiguration) {
+  JointMappingSettings s;
+  const JointVector q0 = JointVector::Zero();  // joints 1, 3, 5 (and 7) aligned: singular
+  forwardKinematics(arm, q0, kin);
+  flangeJacobianFlange(arm, kin, J);
+  Twist tau;
+  tau << 0.01, 0.02, -0.01, 0.1, 0.0, 0.2;
+  JointVector qd;
+  const JointMappingResult r = JointMapping::map(arm, J, tau, q0, s, qd);
+  EXPECT_LT(r.sigma_min, 1e-6);
+  EXPECT_NEAR(r.damping, s.max_damping, 1e-6);
+  EXPECT_TRUE(qd.allFinite());
+  EXPECT_TRUE(r.finite);
+}
+
+TEST_F(JointMappingTest, NonFiniteTwistGivesZero) {
+  JointMappingSettings s;
+  Twist tau = Twist::Zero();
+  tau[3] = NAN;
+  JointVector qd = JointVector::Ones();
+  const JointMappingResult r = JointMapping::map(arm, J, tau, q, s, qd);
+  EXPECT_FALSE(r.finite);
+  EXPECT_EQ(qd.norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace rcmsim::control
