@@ -1,1 +1,11 @@
-# tests for rcmsim_sim
+# tests for rcmsim_sim (MuJoCo world, loader, plant); each binary is fast (< a few s)
+rcmsim_test(trocar_frame_test trocar_frame_test.cpp LIBS rcmsim::sim)
+rcmsim_test(world_config_test world_config_test.cpp LIBS rcmsim::sim)
+rcmsim_test(world_loader_test world_loader_test.cpp LIBS rcmsim::sim)
+rcmsim_test(warnings_test warnings_test.cpp LIBS rcmsim::sim)
+rcmsim_test(world_summary_test world_summary_test.cpp LIBS rcmsim::sim)
+rcmsim_test(kinematics_crosscheck_test kinematics_crosscheck_test.cpp
+            LIBS rcmsim::sim rcmsim::description rcmsim::control)
+rcmsim_test(dynamic_plant_test dynamic_plant_test.cpp LIBS rcmsim::sim)
+# replaces the global operator new to count allocations: kept in its own binary
+rcmsim_test(dynamic_plant_alloc_test dynamic_plant_alloc_test.cpp LIBS rcmsim::sim)

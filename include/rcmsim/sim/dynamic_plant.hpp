@@ -1,0 +1,107 @@
+// The MuJoCo plant: velocity-servoed arm with gravity compensation, tool and compliant trocar.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/sim/mujoco_ptr.hpp"
+#include "rcmsim/sim/world_layout.hpp"
+
+namespace rcmsim::sim {
+
+/// Result of one control period of DynamicPlant::step(); the per-step path reports through this
+/// status instead of throwing.
+enum class StepStatus {
+  kOk,         ///< the state is finite and MuJoCo raised no warning
+  kWarning,    ///< MuJoCo raised a warning (see DynamicPlant::firstWarning())
+  kNonFinite,  ///< qpos or qvel holds NaN or Inf (the run must stop)
+};
+
+/// Dynamic plant on the rcmsim world (see docs/world-model.md).
+///
+/// Control law per control period T (an integer multiple N of the model's timestep h):
+///  - ctrl_i = clamp(qd_cmd_i, ctrlrange_i) for the velocity servo of joint i, which applies
+///    tau_i = kv_i (ctrl_i - qdot_i) (N m, forcerange-limited) through MuJoCo;
+///  - then N times: mj_step1() (positions, velocities, qfrc_bias = C(q, qdot) qdot + g(q) by
+///    mj_rne), qfrc_applied = qfrc_bias on the arm's 7 dofs and on the 3 trocar dofs (the trocar
+///    weight is carried by the tissue, so its springs rest at the nominal incision point), then
+///    mj_step2() (actuation, constraints, implicit integration). This cancels gravity and
+///    Coriolis/centrifugal forces of the arm (with the tool) exactly at the start of each
+///    physics step; contact forces are not compensated.
+///
+/// Preconditions: the model comes from loadWorld() (names of WorldLayout present); T/h is an
+/// integer within 1e-9 (validated). The plant shares the model read-only (many plants, e.g.
+/// threads of a sweep, may share one) and owns its mjData. step() and all readouts allocate
+/// nothing. Units: m, rad, s, N.
+class DynamicPlant {
+ public:
+  /// Creates the plant on `model` with control period `control_period` (s) and resets it;
+  /// throws std::invalid_argument for a bad period, WorldError for a model without the world's
+  /// named elements.
+  DynamicPlant(MjModelShared model, double control_period);
+
+  /// Resets to the model's "initial" keyframe (arm at the configured initial angles, trocar at
+  /// rest, zero velocities, time 0) and clears the warning counters.
+  void reset();
+  /// Resets like reset() but with the arm at joint angles q (rad).
+  void reset(const control::JointVector& q);
+
+  /// Advances one control period with commanded joint velocities qd_cmd (rad/s, clamped to the
+  /// actuators' ctrlrange) and returns the state check after the last physics step.
+  StepStatus step(const control::JointVector& qd_cmd);
+
+  /// Returns the arm joint angles (rad).
+  control::JointVector q() const;
+  /// Returns the arm joint velocities (rad/s).
+  control::JointVector qd() const;
+  /// Returns the flange pose in the world, X_WF, from site "flange".
+  Eigen::Isometry3d X_WF() const;
+  /// Returns the tool tip position in the world, p_WT (m), from site "tool_tip".
+  Eigen::Vector3d p_WT() const;
+  /// Returns the unit tool axis in the world (the flange +z axis).
+  Eigen::Vector3d toolAxisWorld() const;
+  /// Returns the trocar ring displacement from its rest position, in the world frame (m).
+  Eigen::Vector3d trocarDisplacementWorld() const;
+  /// Returns the norm of trocarDisplacementWorld() (m).
+  double trocarDisplacement() const { return trocarDisplacementWorld().norm(); }
+  /// Returns the current trocar centre in the world (m), from site "trocar".
+  Eigen::Vector3d p_WTrocar() const;
+  /// Returns the nominal incision point in the world (m), from site "incision".
+  Eigen::Vector3d p_WIncision() const;
+  /// Returns the total force the tool shaft exerts on the trocar ring, in the world frame (N):
+  /// the sum over tool/ring contacts of normal plus friction forces (mj_contactForce).
+  Eigen::Vector3d trocarContactForceWorld() const;
+  /// Returns the norm of trocarContactForceWorld() (N).
+  double trocarContactForce() const { return trocarContactForceWorld().norm(); }
+  /// Returns the number of active tool/ring contacts.
+  int trocarContactCount() const;
+  /// Returns the first MuJoCo warning since the last reset (one line) or an empty string.
+  std::string firstWarning() const;
+  /// Returns true when qpos and qvel are all finite.
+  bool stateFinite() const;
+  /// Returns the simulation time (s).
+  double time() const { return data_->time; }
+  /// Returns the number of physics steps per control period.
+  int substeps() const { return substeps_; }
+  /// Returns the control period (s).
+  double controlPeriod() const { return control_period_; }
+
+  /// Returns the shared model.
+  const mjModel* model() const { return model_.get(); }
+  /// Returns the plant's mjData (for rendering or tests; writing to it bypasses the plant).
+  mjData* data() { return data_.get(); }
+  /// Returns the plant's mjData, read-only.
+  const mjData* data() const { return data_.get(); }
+  /// Returns the resolved element indices.
+  const WorldLayout& layout() const { return layout_; }
+
+ private:
+  MjModelShared model_;
+  MjDataPtr data_;
+  WorldLayout layout_;
+  double control_period_{0.0};
+  int substeps_{1};
+};
+
+}  // namespace rcmsim::sim

@@ -1,0 +1,42 @@
+// Scenario values applied to the MuJoCo world template at load time.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "rcmsim/control/arm_model.hpp"
+
+namespace rcmsim::sim {
+
+/// Physical parameters of the simulated world that a scenario may change. Frames: W is the
+/// world (z up, arm base at the origin); R the trocar frame of trocarFrameInWorld().
+struct WorldConfig {
+  double timestep{0.001};                          ///< s, physics time step (> 0, <= 0.01)
+  double tool_length{0.20};                        ///< m, flange origin to tool tip along flange +z
+  double tool_radius{0.003};                       ///< m, tool shaft radius
+  Eigen::Vector3d incision_W{0.55, 0.0, 0.25};     ///< m, nominal incision point in W
+  Eigen::Vector3d tissue_normal_W{0.0, 0.0, 1.0};  ///< outward tissue normal in W (normalised)
+  double trocar_stiffness{500.0};  ///< N/m, lateral (tissue-plane) spring of the trocar
+  double trocar_damping{5.0};      ///< N s/m, lateral damper of the trocar
+  std::optional<double> trocar_normal_stiffness{};  ///< N/m, along the normal; unset: lateral value
+  std::optional<double> trocar_normal_damping{};  ///< N s/m, along the normal; unset: lateral value
+  double trocar_clearance{0.0005};                ///< m, radial gap between tool shaft and ring
+  double trocar_mass{0.1};                        ///< kg, moving mass of the trocar ring
+  double trocar_ring_tube_radius{0.002};          ///< m, radius of each ring capsule
+  int trocar_ring_segments{12};                   ///< number of capsules in the ring (8..32)
+  double trocar_friction{0.1};                    ///< tool/ring sliding friction coefficient (>= 0)
+  /// rad, initial joint angles (joint1..joint7); must lie inside the MJCF joint ranges
+  control::JointVector q_initial{
+      (control::JointVector() << 0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8).finished()};
+
+  /// Normal-direction trocar stiffness in N/m (trocar_normal_stiffness or the lateral value).
+  double normalStiffness() const { return trocar_normal_stiffness.value_or(trocar_stiffness); }
+  /// Normal-direction trocar damping in N s/m (trocar_normal_damping or the lateral value).
+  double normalDamping() const { return trocar_normal_damping.value_or(trocar_damping); }
+
+  /// Throws std::invalid_argument naming the field, its value and the expectation, e.g.
+  /// "trocar_stiffness: -3 must be > 0 N/m".
+  void validate() const;
+};
+
+}  // namespace rcmsim::sim

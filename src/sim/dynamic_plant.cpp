@@ -1,0 +1,192 @@
+#include "rcmsim/sim/dynamic_plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "rcmsim/sim/warnings.hpp"
+#include "rcmsim/sim/world_loader.hpp"
+
+namespace rcmsim::sim {
+namespace {
+
+Eigen::Matrix3d siteRotation(const mjData* d, int site) {
+  // MuJoCo stores 3x3 matrices row-major
+  Eigen::Matrix3d R;
+  const mjtNum* x = d->site_xmat + 9 * site;
+  R << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
+  return R;
+}
+
+Eigen::Vector3d siteTranslation(const mjData* d, int site) {
+  const mjtNum* p = d->site_xpos + 3 * site;
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+}  // namespace
+
+DynamicPlant::DynamicPlant(MjModelShared model, double control_period)
+    : model_(std::move(model)), control_period_(control_period) {
+  if (!model_) throw std::invalid_argument("DynamicPlant: model is null");
+  // the control period must hold an integer number of physics steps
+  const double h = model_->opt.timestep;
+  const double ratio = control_period / h;
+  const double n = std::round(ratio);
+  if (!std::isfinite(control_period) || !(control_period > 0.0) || n < 1.0 ||
+      std::abs(ratio - n) > 1e-9 * n) {
+    std::ostringstream os;
+    os << "control_period: " << control_period << " s must be a positive integer multiple of the"
+       << " physics timestep " << h << " s";
+    throw std::invalid_argument(os.str());
+  }
+  substeps_ = static_cast<int>(n);
+  layout_ = resolveWorldLayout(model_.get());
+  data_ = makeData(model_.get());
+  reset();
+}
+
+void DynamicPlant::reset() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  if (layout_.initial_key >= 0) {
+    mj_resetDataKeyframe(m, d, layout_.initial_key);
+  } else {
+    mj_resetData(m, d);
+  }
+  mj_forward(m, d);
+  clearWarnings(d);
+}
+
+void DynamicPlant::reset(const control::JointVector& q) {
+  reset();
+  for (int i = 0; i < control::kArmDof; ++i) data_->qpos[layout_.arm_qpos[i]] = q[i];
+  mj_forward(model_.get(), data_.get());
+  clearWarnings(data_.get());
+}
+
+StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  if (!qd_cmd.allFinite()) return StepStatus::kNonFinite;
+  // velocity servo set-points, clamped to the actuators' control range
+  for (int i = 0; i < control::kArmDof; ++i) {
+    const int a = layout_.arm_act[i];
+    double u = qd_cmd[i];
+    if (m->actuator_ctrllimited[a]) {
+      u = std::clamp(u, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    }
+    d->ctrl[a] = u;
+  }
+  // physics steps, each with bias forces (gravity + Coriolis) cancelled on arm and trocar
+  for (int s = 0; s < substeps_; ++s) {
+    mj_step1(m, d);
+    for (int i = 0; i < control::kArmDof; ++i) {
+      const int v = layout_.arm_dof[i];
+      d->qfrc_applied[v] = d->qfrc_bias[v];
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int v = layout_.trocar_dof[i];
+      d->qfrc_applied[v] = d->qfrc_bias[v];
+    }
+    mj_step2(m, d);
+  }
+  // poses of the integrated state (mj_step2 leaves them at the pre-integration state)
+  mj_kinematics(m, d);
+  if (!stateFinite()) return StepStatus::kNonFinite;
+  if (firstWarningIndex(d) >= 0) return StepStatus::kWarning;
+  return StepStatus::kOk;
+}
+
+control::JointVector DynamicPlant::q() const {
+  control::JointVector q;
+  for (int i = 0; i < control::kArmDof; ++i) q[i] = data_->qpos[layout_.arm_qpos[i]];
+  return q;
+}
+
+control::JointVector DynamicPlant::qd() const {
+  control::JointVector qd;
+  for (int i = 0; i < control::kArmDof; ++i) qd[i] = data_->qvel[layout_.arm_dof[i]];
+  return qd;
+}
+
+Eigen::Isometry3d DynamicPlant::X_WF() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = siteRotation(data_.get(), layout_.flange_site);
+  X.translation() = siteTranslation(data_.get(), layout_.flange_site);
+  return X;
+}
+
+Eigen::Vector3d DynamicPlant::p_WT() const {
+  return siteTranslation(data_.get(), layout_.tool_tip_site);
+}
+
+Eigen::Vector3d DynamicPlant::toolAxisWorld() const {
+  return siteRotation(data_.get(), layout_.flange_site).col(2);
+}
+
+Eigen::Vector3d DynamicPlant::trocarDisplacementWorld() const {
+  // slide coordinates are the displacement in the trocar frame R; the body quat is R_WR
+  const mjtNum* q = model_->body_quat + 4 * layout_.trocar_body;
+  const Eigen::Quaterniond q_WR(q[0], q[1], q[2], q[3]);
+  const Eigen::Vector3d p_R(data_->qpos[layout_.trocar_qpos[0]],
+                            data_->qpos[layout_.trocar_qpos[1]],
+                            data_->qpos[layout_.trocar_qpos[2]]);
+  return q_WR.normalized() * p_R;
+}
+
+Eigen::Vector3d DynamicPlant::p_WTrocar() const {
+  return siteTranslation(data_.get(), layout_.trocar_site);
+}
+
+Eigen::Vector3d DynamicPlant::p_WIncision() const {
+  return siteTranslation(data_.get(), layout_.incision_site);
+}
+
+Eigen::Vector3d DynamicPlant::trocarContactForceWorld() const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.efc_address < 0) continue;
+    double sign = 0.0;  // the contact force acts on geom2, its reaction on geom1
+    if (c.geom1 == layout_.tool_geom && layout_.isRingGeom(c.geom2)) sign = 1.0;
+    if (c.geom2 == layout_.tool_geom && layout_.isRingGeom(c.geom1)) sign = -1.0;
+    if (sign == 0.0) continue;
+    mjtNum f_C[6];
+    mj_contactForce(m, d, i, f_C);
+    // contact frame rows: normal, tangent 1, tangent 2 (in the world)
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_CW(c.frame);
+    f_W += sign * (R_CW.transpose() * Eigen::Vector3d(f_C[0], f_C[1], f_C[2]));
+  }
+  return f_W;
+}
+
+int DynamicPlant::trocarContactCount() const {
+  int n = 0;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.efc_address < 0) continue;
+    if ((c.geom1 == layout_.tool_geom && layout_.isRingGeom(c.geom2)) ||
+        (c.geom2 == layout_.tool_geom && layout_.isRingGeom(c.geom1))) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+std::string DynamicPlant::firstWarning() const { return sim::firstWarning(data_.get()); }
+
+bool DynamicPlant::stateFinite() const {
+  const mjModel* m = model_.get();
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(data_->qpos[i])) return false;
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(data_->qvel[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace rcmsim::sim

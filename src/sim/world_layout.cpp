@@ -1,0 +1,66 @@
+#include "rcmsim/sim/world_layout.hpp"
+
+#include <string>
+
+#include "rcmsim/sim/world_loader.hpp"
+
+namespace rcmsim::sim {
+namespace {
+
+int require(const mjModel* m, mjtObj type, const std::string& name, const char* kind) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) {
+    throw WorldError(std::string("world model: no ") + kind + " named '" + name + "'");
+  }
+  return id;
+}
+
+}  // namespace
+
+WorldLayout resolveWorldLayout(const mjModel* m) {
+  if (m == nullptr) throw WorldError("world model: model is null");
+  WorldLayout L;
+  for (int i = 0; i < control::kArmDof; ++i) {
+    const std::string joint = "joint" + std::to_string(i + 1);
+    const int j = require(m, mjOBJ_JOINT, joint, "joint");
+    if (m->jnt_type[j] != mjJNT_HINGE)
+      throw WorldError("world model: " + joint + " is not a hinge");
+    L.arm_qpos[i] = m->jnt_qposadr[j];
+    L.arm_dof[i] = m->jnt_dofadr[j];
+    // the servo of joint i is the actuator whose transmission targets it
+    L.arm_act[i] = -1;
+    for (int a = 0; a < m->nu; ++a) {
+      if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == j) L.arm_act[i] = a;
+    }
+    if (L.arm_act[i] < 0) throw WorldError("world model: no actuator drives " + joint);
+  }
+  const char* trocar_joints[3] = {"trocar_x", "trocar_y", "trocar_z"};
+  for (int i = 0; i < 3; ++i) {
+    const int j = require(m, mjOBJ_JOINT, trocar_joints[i], "joint");
+    if (m->jnt_type[j] != mjJNT_SLIDE) {
+      throw WorldError(std::string("world model: ") + trocar_joints[i] + " is not a slide joint");
+    }
+    L.trocar_qpos[i] = m->jnt_qposadr[j];
+    L.trocar_dof[i] = m->jnt_dofadr[j];
+  }
+  L.flange_site = require(m, mjOBJ_SITE, "flange", "site");
+  L.tool_tip_site = require(m, mjOBJ_SITE, "tool_tip", "site");
+  L.trocar_site = require(m, mjOBJ_SITE, "trocar", "site");
+  L.incision_site = require(m, mjOBJ_SITE, "incision", "site");
+  L.trocar_body = require(m, mjOBJ_BODY, "trocar", "body");
+  L.tool_geom = require(m, mjOBJ_GEOM, "tool_shaft", "geom");
+  // ring geoms: trocar_ring_0 .. trocar_ring_<n-1>, contiguous ids
+  L.ring_geom_begin = require(m, mjOBJ_GEOM, "trocar_ring_0", "geom");
+  int n = 1;
+  for (;; ++n) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, ("trocar_ring_" + std::to_string(n)).c_str());
+    if (g < 0) break;
+    if (g != L.ring_geom_begin + n)
+      throw WorldError("world model: trocar ring geoms are not contiguous");
+  }
+  L.ring_geom_end = L.ring_geom_begin + n;
+  L.initial_key = mj_name2id(m, mjOBJ_KEY, "initial");
+  return L;
+}
+
+}  // namespace rcmsim::sim

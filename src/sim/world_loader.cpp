@@ -1,0 +1,260 @@
+#include "rcmsim/sim/world_loader.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <locale>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "rcmsim/sim/trocar_frame.hpp"
+
+namespace rcmsim::sim {
+namespace {
+
+constexpr int kErrorSize = 2000;
+constexpr double kPi = 3.14159265358979323846;
+
+// collapses MuJoCo's multi-line messages into one line
+std::string oneLine(const char* text) {
+  std::string out;
+  bool pending_sep = false;
+  for (const char* c = text; *c != '\0'; ++c) {
+    if (*c == '\n' || *c == '\r') {
+      pending_sep = !out.empty();
+      continue;
+    }
+    if (pending_sep) {
+      out += out.back() == ':' ? " " : "; ";
+      pending_sep = false;
+    }
+    out += *c;
+  }
+  // trim trailing blanks
+  while (!out.empty() && (out.back() == ' ' || out.back() == '\t')) out.pop_back();
+  return out;
+}
+
+void throwingErrorHandler(const char* msg) { throw WorldError("MuJoCo error: " + oneLine(msg)); }
+
+void stderrWarningHandler(const char* msg) {
+  std::fprintf(stderr, "rcmsim: MuJoCo warning: %s\n", oneLine(msg).c_str());
+}
+
+// full-precision, locale-independent number formatting for MJCF attributes
+std::string num(double v) {
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+std::string vec(const Eigen::Vector3d& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
+
+// MJCF camera xyaxes for a camera at `pos` looking at `target` (the camera looks along -z)
+std::string lookAtXyAxes(const Eigen::Vector3d& pos, const Eigen::Vector3d& target,
+                         const Eigen::Vector3d& up) {
+  const Eigen::Vector3d f = (target - pos).normalized();
+  Eigen::Vector3d x = f.cross(up);
+  if (x.norm() < 1e-6) x = f.cross(Eigen::Vector3d::UnitY());
+  x.normalize();
+  const Eigen::Vector3d y = (-f).cross(x);  // camera frame: z = -forward, y = z x x (up on screen)
+  return vec(x) + " " + vec(y);
+}
+
+MjModelPtr compileChecked(mjModel* raw, const std::string& source, const char* error,
+                          std::string* warning) {
+  if (raw == nullptr) {
+    const std::string what = oneLine(error);
+    throw WorldError(source + ": " +
+                     (what.empty() ? std::string("MuJoCo could not load the model") : what));
+  }
+  MjModelPtr m(raw);
+  const std::string w = oneLine(error);
+  if (warning != nullptr) {
+    *warning = w.empty() ? std::string() : source + ": " + w;
+  } else if (!w.empty()) {
+    std::fprintf(stderr, "rcmsim: %s: MuJoCo compiler warning: %s\n", source.c_str(), w.c_str());
+  }
+  return m;
+}
+
+std::string ringGeoms(const WorldConfig& cfg) {
+  // N tangential capsules whose axes are at distance R_c from the ring axis: the shaft touches
+  // the middle of a capsule when its axis is `trocar_clearance` off the trocar centre
+  const int n = cfg.trocar_ring_segments;
+  const double r_tube = cfg.trocar_ring_tube_radius;
+  const double r_c = cfg.tool_radius + cfg.trocar_clearance + r_tube;
+  const double half = r_c * std::tan(kPi / n);
+  std::ostringstream os;
+  for (int k = 0; k < n; ++k) {
+    const double th = 2.0 * kPi * k / n;
+    const Eigen::Vector3d c(r_c * std::cos(th), r_c * std::sin(th), 0.0);
+    const Eigen::Vector3d t(-std::sin(th), std::cos(th), 0.0);
+    os << "      <geom name=\"trocar_ring_" << k << "\" type=\"capsule\" fromto=\""
+       << vec(c - half * t) << " " << vec(c + half * t) << "\" size=\"" << num(r_tube)
+       << "\" material=\"trocar\" contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\""
+       << num(cfg.trocar_friction) << " 0.005 0.0001\" solref=\""
+       << num(std::max(0.002, 2.0 * cfg.timestep)) << " 1\"/>\n";
+  }
+  return os.str();
+}
+
+std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
+  const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+  const Eigen::Quaterniond q_WR(X_WR.linear());
+  const Eigen::Vector3d p_W = cfg.incision_W;
+  std::map<std::string, std::string> v;
+  v["timestep"] = num(cfg.timestep);
+  // contact time constant: as stiff as MuJoCo allows (>= 2 timesteps)
+  v["contact_timeconst"] = num(std::max(0.002, 2.0 * cfg.timestep));
+  v["tool_length"] = num(cfg.tool_length);
+  v["tool_radius"] = num(cfg.tool_radius);
+  v["tip_marker_radius"] = num(1.3 * cfg.tool_radius);
+  v["trocar_friction"] = num(cfg.trocar_friction);
+  v["incision_pos"] = vec(p_W);
+  v["trocar_quat"] =
+      num(q_WR.w()) + " " + num(q_WR.x()) + " " + num(q_WR.y()) + " " + num(q_WR.z());
+  v["tissue_plate_z"] = num(-(cfg.trocar_ring_tube_radius + 0.004));
+  v["trocar_mass"] = num(cfg.trocar_mass);
+  v["trocar_lateral_stiffness"] = num(cfg.trocar_stiffness);
+  v["trocar_lateral_damping"] = num(cfg.trocar_damping);
+  v["trocar_normal_stiffness"] = num(cfg.normalStiffness());
+  v["trocar_normal_damping"] = num(cfg.normalDamping());
+  v["trocar_ring_geoms"] = ringGeoms(cfg);
+  std::string q;
+  for (int i = 0; i < control::kArmDof; ++i) q += (i ? " " : "") + num(cfg.q_initial[i]);
+  v["initial_qpos"] = q;
+  // cameras: an overview of arm and trocar, and a close-up of the incision from the side
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d overview_pos(1.55, -1.25, 1.05);
+  const Eigen::Vector3d overview_target(0.3, 0.0, 0.3);
+  v["overview_camera_pos"] = vec(overview_pos);
+  v["overview_camera_xyaxes"] = lookAtXyAxes(overview_pos, overview_target, up);
+  const Eigen::Vector3d inc_pos = X_WR * Eigen::Vector3d(0.12, -0.2, 0.12);
+  const Eigen::Vector3d inc_target = X_WR * Eigen::Vector3d(0.0, 0.0, 0.03);
+  v["incision_camera_pos"] = vec(inc_pos);
+  v["incision_camera_xyaxes"] = lookAtXyAxes(inc_pos, inc_target, X_WR.linear().col(2));
+  return v;
+}
+
+int lineOf(const std::string& text, std::size_t pos) {
+  int line = 1;
+  for (std::size_t i = 0; i < pos && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
+}  // namespace
+
+void installMujocoHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (mju_user_error == nullptr) mju_user_error = throwingErrorHandler;
+    if (mju_user_warning == nullptr) mju_user_warning = stderrWarningHandler;
+  });
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw WorldError(path + ": cannot open file (missing or unreadable)");
+  std::ostringstream os;
+  os << in.rdbuf();
+  if (in.bad()) throw WorldError(path + ": read error");
+  return os.str();
+}
+
+MjModelPtr loadModelFromFile(const std::string& path, std::string* warning) {
+  installMujocoHandlers();
+  // MuJoCo reports a missing file too, but checking first gives a clearer message
+  {
+    std::ifstream probe(path);
+    if (!probe) throw WorldError(path + ": cannot open file (missing or unreadable)");
+  }
+  char error[kErrorSize] = "";
+  mjModel* raw = mj_loadXML(path.c_str(), nullptr, error, kErrorSize);
+  return compileChecked(raw, path, error, warning);
+}
+
+MjModelPtr loadModelFromString(const std::string& xml, const std::string& source_name,
+                               std::string* warning) {
+  installMujocoHandlers();
+  // one in-memory file; mjVFS holds fixed-size name tables (about 2 MB), so it lives on the heap
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const std::string vfs_name = "rcmsim_world.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), vfs_name.c_str(), static_cast<int>(xml.size())) != 0) {
+    throw WorldError(source_name + ": cannot create the in-memory MuJoCo file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), vfs_name.c_str());
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[kErrorSize] = "";
+  mjModel* raw = nullptr;
+  try {
+    raw = mj_loadXML(vfs_name.c_str(), vfs.get(), error, kErrorSize);
+  } catch (...) {
+    mj_deleteVFS(vfs.get());
+    throw;
+  }
+  mj_deleteVFS(vfs.get());
+  return compileChecked(raw, source_name, error, warning);
+}
+
+std::string generateWorldXml(const std::string& template_text, const std::string& template_name,
+                             const WorldConfig& cfg) {
+  cfg.validate();
+  const std::map<std::string, std::string> values = placeholderValues(cfg);
+  std::string out;
+  out.reserve(template_text.size() + 4096);
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t open = template_text.find("${", pos);
+    if (open == std::string::npos) {
+      out.append(template_text, pos, std::string::npos);
+      break;
+    }
+    out.append(template_text, pos, open - pos);
+    const std::size_t close = template_text.find('}', open + 2);
+    if (close == std::string::npos) {
+      throw WorldError(template_name + ": unterminated placeholder at line " +
+                       std::to_string(lineOf(template_text, open)));
+    }
+    const std::string key = template_text.substr(open + 2, close - open - 2);
+    const auto it = values.find(key);
+    if (it == values.end()) {
+      throw WorldError(template_name + ": unknown placeholder ${" + key + "} at line " +
+                       std::to_string(lineOf(template_text, open)));
+    }
+    out += it->second;
+    pos = close + 1;
+  }
+  return out;
+}
+
+MjModelPtr loadWorld(const std::string& template_path, const WorldConfig& cfg,
+                     std::string* warning) {
+  const std::string xml = generateWorldXml(readTextFile(template_path), template_path, cfg);
+  MjModelPtr m = loadModelFromString(xml, template_path, warning);
+  // the initial configuration must respect the joint ranges of the model
+  for (int i = 0; i < control::kArmDof; ++i) {
+    const std::string name = "joint" + std::to_string(i + 1);
+    const int j = mj_name2id(m.get(), mjOBJ_JOINT, name.c_str());
+    if (j < 0) throw WorldError(template_path + ": no joint named '" + name + "'");
+    const double lo = m->jnt_range[2 * j];
+    const double hi = m->jnt_range[2 * j + 1];
+    if (m->jnt_limited[j] && !(cfg.q_initial[i] >= lo && cfg.q_initial[i] <= hi)) {
+      std::ostringstream os;
+      os << "q_initial[" << i << "]: " << cfg.q_initial[i] << " must be in [" << lo << ", " << hi
+         << "] rad (range of " << name << ")";
+      throw std::invalid_argument(os.str());
+    }
+  }
+  return m;
+}
+
+}  // namespace rcmsim::sim

@@ -1,0 +1,207 @@
+#include "rcmsim/sim/dynamic_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "mujoco_fixture.hpp"
+#include "rcmsim/sim/trocar_frame.hpp"
+#include "rcmsim/sim/world_loader.hpp"
+
+namespace rcmsim::sim {
+namespace {
+
+using control::JointVector;
+
+MjModelShared loadShared(const WorldConfig& cfg) {
+  return MjModelShared(loadWorld(test::worldTemplatePath(), cfg));
+}
+
+// a world whose incision point lies on the tool at the default q, 0.15 m from the flange (the
+// tool is inserted 5 cm through the trocar), with the outward normal along -tool axis
+WorldConfig toolThroughTrocarConfig() {
+  // flange pose at the default q, from MuJoCo (independent of the code under test)
+  MjModelPtr m = loadWorld(test::worldTemplatePath(), WorldConfig{});
+  MjDataPtr d = makeData(m.get());
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_kinematics(m.get(), d.get());
+  const int f = mj_name2id(m.get(), mjOBJ_SITE, "flange");
+  const Eigen::Vector3d p_WF(d->site_xpos + 3 * f);
+  const Eigen::Vector3d z_WF(d->site_xmat[9 * f + 2], d->site_xmat[9 * f + 5],
+                             d->site_xmat[9 * f + 8]);
+  WorldConfig cfg;
+  cfg.incision_W = p_WF + 0.15 * z_WF;
+  cfg.tissue_normal_W = -z_WF;
+  return cfg;
+}
+
+class DynamicPlantTest : public test::MujocoTest {};
+
+TEST_F(DynamicPlantTest, RejectsControlPeriodThatIsNotAMultipleOfTheTimestep) {
+  MjModelShared m = loadShared(WorldConfig{});
+  EXPECT_THROW(DynamicPlant(m, 0.0015), std::invalid_argument);
+  EXPECT_THROW(DynamicPlant(m, 0.0), std::invalid_argument);
+  EXPECT_THROW(DynamicPlant(m, 0.0004), std::invalid_argument);
+  DynamicPlant p(m, 0.004);
+  EXPECT_EQ(p.substeps(), 4);
+}
+
+TEST_F(DynamicPlantTest, ResetPutsArmAtInitialAnglesAndTrocarAtRest) {
+  WorldConfig cfg;
+  cfg.q_initial[0] = 0.3;
+  DynamicPlant p(loadShared(cfg), 0.001);
+  EXPECT_DOUBLE_EQ(p.q()[0], 0.3);
+  EXPECT_DOUBLE_EQ(p.q()[3], -2.2);
+  EXPECT_EQ(p.qd(), JointVector::Zero());
+  EXPECT_EQ(p.trocarDisplacement(), 0.0);
+  EXPECT_LT((p.p_WTrocar() - cfg.incision_W).norm(), 1e-12);
+  EXPECT_LT((p.p_WIncision() - cfg.incision_W).norm(), 1e-12);
+  EXPECT_LT((p.p_WT() - (p.X_WF() * Eigen::Vector3d(0, 0, 0.2))).norm(), 1e-12);
+  EXPECT_LT((p.toolAxisWorld() - p.X_WF().linear().col(2)).norm(), 1e-15);
+}
+
+TEST_F(DynamicPlantTest, ArmHoldsItsPoseWithZeroCommandUnderGravity) {
+  MjModelShared m = loadShared(WorldConfig{});
+  DynamicPlant p(m, 0.001);
+  const Eigen::Vector3d p0 = p.X_WF().translation();
+  for (int k = 0; k < 1000; ++k) ASSERT_EQ(p.step(JointVector::Zero()), StepStatus::kOk) << k;
+  const double drift = (p.X_WF().translation() - p0).norm();
+  std::printf("  flange drift over 1 s with gravity compensation: %.3g m\n", drift);
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_NEAR(p.time(), 1.0, 1e-9);
+
+  // the same world stepped without compensation sags: the check above can fail
+  MjDataPtr d = makeData(m.get());
+  mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_forward(m.get(), d.get());
+  const int f = mj_name2id(m.get(), mjOBJ_SITE, "flange");
+  const Eigen::Vector3d q0(d->site_xpos + 3 * f);
+  for (int k = 0; k < 1000; ++k) mj_step(m.get(), d.get());
+  const double sag = (Eigen::Vector3d(d->site_xpos + 3 * f) - q0).norm();
+  std::printf("  flange drift over 1 s without compensation: %.3g m\n", sag);
+  EXPECT_GT(sag, 1e-2);
+}
+
+TEST_F(DynamicPlantTest, TracksAJointVelocityCommand) {
+  DynamicPlant p(loadShared(WorldConfig{}), 0.002);
+  for (int joint : {0, 3, 5}) {
+    p.reset();
+    JointVector cmd = JointVector::Zero();
+    cmd[joint] = 0.4;  // rad/s
+    double worst = 0.0, worst_other = 0.0;
+    for (int k = 0; k < 250; ++k) {  // 0.5 s
+      ASSERT_EQ(p.step(cmd), StepStatus::kOk);
+      if (p.time() >= 0.1 - 1e-12) {  // after a 0.1 s transient
+        worst = std::max(worst, std::abs(p.qd()[joint] - cmd[joint]));
+        JointVector others = p.qd();
+        others[joint] = 0.0;
+        worst_other = std::max(worst_other, others.cwiseAbs().maxCoeff());
+      }
+    }
+    std::printf("  joint%d: max |qd - 0.4| after 0.1 s = %.3g rad/s, other joints %.3g rad/s\n",
+                joint + 1, worst, worst_other);
+    EXPECT_LT(worst, 0.05 * 0.4) << "joint" << joint + 1;
+    EXPECT_LT(worst_other, 0.05 * 0.4) << "joint" << joint + 1;
+  }
+}
+
+TEST_F(DynamicPlantTest, CommandIsClampedToTheVelocityLimit) {
+  DynamicPlant p(loadShared(WorldConfig{}), 0.001);
+  JointVector cmd = JointVector::Zero();
+  cmd[6] = 10.0;
+  p.step(cmd);
+  EXPECT_DOUBLE_EQ(p.data()->ctrl[p.layout().arm_act[6]], 2.61);
+  cmd[6] = std::nan("");
+  EXPECT_EQ(p.step(cmd), StepStatus::kNonFinite);
+}
+
+// steady lateral / normal force on the trocar body: displacement x = F / k within 5 %
+TEST_F(DynamicPlantTest, TrocarMountObeysHookesLaw) {
+  for (double k : {200.0, 1500.0}) {
+    WorldConfig cfg;
+    const double tilt = 30.0 * M_PI / 180.0;
+    cfg.tissue_normal_W = Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt));
+    cfg.trocar_stiffness = k;
+    cfg.trocar_damping = 10.0;
+    cfg.trocar_normal_stiffness = 2.0 * k;
+    DynamicPlant p(loadShared(cfg), 0.001);
+    const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+    for (int axis : {0, 1, 2}) {
+      p.reset();
+      const double F = 1.5;  // N
+      const Eigen::Vector3d F_W = F * X_WR.linear().col(axis);
+      for (int i = 0; i < 3; ++i) p.data()->xfrc_applied[6 * p.layout().trocar_body + i] = F_W[i];
+      for (int s = 0; s < 1500; ++s) ASSERT_EQ(p.step(JointVector::Zero()), StepStatus::kOk);
+      const double k_axis = axis == 2 ? 2.0 * k : k;
+      const Eigen::Vector3d x_W = p.trocarDisplacementWorld();
+      const double x_along = x_W.dot(X_WR.linear().col(axis));
+      std::printf("  k %.0f N/m axis %d: x %.6g m, F/k %.6g m\n", k_axis, axis, x_along,
+                  F / k_axis);
+      EXPECT_NEAR(x_along, F / k_axis, 0.05 * F / k_axis);
+      EXPECT_LT((x_W - x_along * X_WR.linear().col(axis)).norm(), 0.01 * F / k_axis);
+      // displacement readout agrees with the moving site
+      EXPECT_LT((p.p_WTrocar() - p.p_WIncision() - x_W).norm(), 1e-12);
+      EXPECT_EQ(p.trocarContactCount(), 0);
+    }
+  }
+}
+
+// the tool inserted through the trocar and moved sideways pushes the ring; the measured contact
+// force balances the spring and damper forces of the mount
+TEST_F(DynamicPlantTest, ToolPushesTheRingAndContactForceBalancesTheMount) {
+  WorldConfig cfg = toolThroughTrocarConfig();
+  cfg.trocar_friction = 0.0;
+  DynamicPlant p(loadShared(cfg), 0.001);
+  EXPECT_LT((p.p_WIncision() - (p.X_WF() * Eigen::Vector3d(0, 0, 0.15))).norm(), 1e-9);
+  EXPECT_EQ(p.trocarContactCount(), 0);  // centred: inside the clearance
+
+  JointVector cmd = JointVector::Zero();
+  cmd[0] = 0.02;  // rad/s: the tool at the trocar moves sideways at about 1 cm/s
+  const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+  const Eigen::Matrix3d R_RW = X_WR.linear().transpose();
+  double worst_rel = 0.0;
+  int checked = 0;
+  for (int s = 0; s < 400; ++s) {
+    ASSERT_EQ(p.step(cmd), StepStatus::kOk) << p.firstWarning();
+    if (s >= 200) {
+      // mount force from the trocar state: K x + C xdot (R frame)
+      const mjData* d = p.data();
+      Eigen::Vector3d f_mount_R;
+      for (int i = 0; i < 3; ++i) {
+        const double k_i = i == 2 ? cfg.normalStiffness() : cfg.trocar_stiffness;
+        const double c_i = i == 2 ? cfg.normalDamping() : cfg.trocar_damping;
+        f_mount_R[i] =
+            k_i * d->qpos[p.layout().trocar_qpos[i]] + c_i * d->qvel[p.layout().trocar_dof[i]];
+      }
+      const Eigen::Vector3d f_contact_R = R_RW * p.trocarContactForceWorld();
+      worst_rel = std::max(worst_rel, (f_contact_R - f_mount_R).norm() / f_mount_R.norm());
+      ++checked;
+    }
+  }
+  const double x = p.trocarDisplacement();
+  std::printf(
+      "  trocar displacement %.4g m, contact force %.4g N, contacts %d, max relative"
+      " imbalance %.3g over %d periods\n",
+      x, p.trocarContactForce(), p.trocarContactCount(), worst_rel, checked);
+  EXPECT_GT(x, 1e-3);  // the ring is pushed well beyond the 0.5 mm clearance
+  EXPECT_GT(p.trocarContactCount(), 0);
+  EXPECT_LT(worst_rel, 0.05);
+  // the ring is pushed in the direction the tool moves (+y for a positive joint1 rate at x > 0)
+  EXPECT_GT(p.trocarDisplacementWorld().y(), 0.9 * x);
+  EXPECT_GT(p.trocarContactForceWorld().y(), 0.0);
+}
+
+TEST_F(DynamicPlantTest, PlantsShareOneModel) {
+  MjModelShared m = loadShared(WorldConfig{});
+  DynamicPlant a(m, 0.001), b(m, 0.001);
+  JointVector cmd = JointVector::Zero();
+  cmd[1] = 0.1;
+  for (int s = 0; s < 50; ++s) a.step(cmd);
+  EXPECT_EQ(b.q(), WorldConfig{}.q_initial);
+  EXPECT_GT(a.q()[1] - b.q()[1], 0.003);
+  EXPECT_EQ(a.model(), b.model());
+}
+
+}  // namespace
+}  // namespace rcmsim::sim
