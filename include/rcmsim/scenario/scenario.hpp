@@ -1,0 +1,174 @@
+// A scenario: everything one simulation run needs, as plain data mirroring the YAML sections.
+// The YAML format, every key, unit, default and range is documented in docs/scenario-format.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/scenario/param_override.hpp"
+
+namespace rcmsim::scenario {
+
+/// `mode`: which plant the controller drives.
+enum class Mode { kKinematic, kDynamic };
+/// `kinematic.integration`: what the kinematic plant integrates (kinematic mode only).
+enum class KinematicIntegration { kPose, kJoint };
+/// `control.nullspace`: how the alignment task's null-space projector is built.
+enum class NullspaceMethod { kAnalytic, kSvd };
+/// `path.frame`: the frame the path points are given in.
+enum class PathFrame { kTrocar, kWorld };
+/// `path.type`: how the reference polyline is given or generated.
+enum class PathType { kPolyline, kHelix, kCircle, kCsv };
+/// `output.camera`: the video camera.
+enum class CameraView { kOverview, kIncision, kFree };
+
+/// `kinematic:` section (ignored in dynamic mode).
+struct KinematicConfig {
+  KinematicIntegration integration{KinematicIntegration::kPose};  // pose: flange pose from twist
+};
+
+/// `control:` section: the task controller's period and gains.
+struct ControlConfig {
+  double period{0.001};               // s, control period (> 0, <= 1)
+  double lambda{10.0};                // 1/s, alignment gain (> 0, lambda*period <= 2)
+  double approach_gain{0.3};          // 1/s, tip-to-incision gain, approach phase (> 0)
+  double beta{-10.0};                 // 1/s, return-to-path gain (< 0, |beta|*period <= 2)
+  double v_tissue{0.003};             // m/s, tip speed along the path (> 0)
+  double approach_tolerance{1.0e-4};  // m, approach ends when |tip - incision| < this (> 0)
+  NullspaceMethod nullspace{NullspaceMethod::kAnalytic};  // analytic | svd projector
+  double damping{1.0e-3};        // 1 (mixed units), DLS damping mu of J^T (J J^T + mu^2 I)^-1
+  double joint_limit_gain{1.0};  // 1/s, joint-limit avoidance (secondary task), >= 0
+};
+
+/// `physics:` section (dynamic mode only).
+struct PhysicsConfig {
+  double timestep{0.001};  // s, MuJoCo step; control.period must be a whole number of steps
+};
+
+/// `robot:` section.
+struct RobotConfig {
+  control::JointVector initial_q{0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8};  // rad, initial joints
+};
+
+/// `tool:` section: the straight rigid tool along the flange z-axis.
+struct ToolConfig {
+  double length{0.20};   // m, flange origin to tip (> 0)
+  double radius{0.003};  // m, shaft radius (> 0, < length)
+};
+
+/// `trocar:` section: the incision point and the compliant trocar mount.
+struct TrocarConfig {
+  Eigen::Vector3d position{0.55, 0.0, 0.25};  // m, world: the nominal incision point
+  Eigen::Vector3d normal{0.0, 0.0, 1.0};      // 1, world: outward tissue normal (unit after load)
+  double stiffness{500.0};                    // N/m, lateral mount stiffness (> 0)
+  double damping{5.0};                        // N s/m, lateral mount damping (>= 0)
+  double clearance{5.0e-4};                   // m, radial gap ring-to-shaft (>= 0)
+  std::optional<double> normal_stiffness;     // N/m, along the normal; unset: = stiffness
+  std::optional<double> normal_damping;       // N s/m, along the normal; unset: = damping
+
+  /// Stiffness along the normal (N/m): normal_stiffness when set, else the lateral stiffness.
+  double normalStiffness() const { return normal_stiffness.value_or(stiffness); }
+  /// Damping along the normal (N s/m): normal_damping when set, else the lateral damping.
+  double normalDamping() const { return normal_damping.value_or(damping); }
+};
+
+/// `watchdog:` section: limits that abort a run (exit code 3).
+struct WatchdogConfig {
+  double rcm_error_limit{2.0e-3};  // m, abort when the RCM error exceeds this (> 0)
+  double trocar_force_limit{5.0};  // N, abort when the trocar force exceeds this (> 0)
+};
+
+/// `output.free_camera:` the camera used when output.camera is free.
+struct FreeCameraConfig {
+  Eigen::Vector3d lookat{0.55, 0.0, 0.25};  // m, world point the camera looks at
+  double distance{0.8};                     // m, camera distance from lookat (> 0)
+  double azimuth{135.0};                    // deg, about world z
+  double elevation{-25.0};                  // deg, in [-90, 90]
+};
+
+/// `output:` section.
+struct OutputConfig {
+  bool video{false};                         // write an MP4 video (needs ffmpeg)
+  bool plots{true};                          // write PNG plots
+  int width{640};                            // px, video width (even, 16..4096)
+  int height{480};                           // px, video height (even, 16..4096)
+  int fps{30};                               // frames per simulated second (1..240)
+  CameraView camera{CameraView::kOverview};  // overview | incision | free
+  FreeCameraConfig free_camera;              // used when camera is free
+  bool side_by_side{false};                  // overview and incision views side by side
+  int log_every{1};                          // control steps per CSV row (>= 1)
+};
+
+/// Keys of `path.type: helix` and `path.type: circle` (trocar frame, m). Generated points: the
+/// origin, (0,0,-entry_depth), a radial lead-in to (radius,0,-entry_depth), then `turns` turns
+/// about the z_R axis at `points_per_turn` points per turn, descending by `pitch` per turn (helix)
+/// or level (circle, pitch 0).
+struct HelixConfig {
+  double entry_depth{0.005};  // m, straight entry along -z before the helix (> 0)
+  double radius{0.005};       // m, helix radius (> 0)
+  double pitch{0.005};        // m per turn, descent per turn (> 0; helix only)
+  double turns{2.0};          // 1, number of turns (> 0)
+  int points_per_turn{64};    // 1, polyline points per turn (>= 3)
+};
+
+/// `path:` section: the reference path of the tool tip. Paths begin at the incision point.
+struct PathConfig {
+  PathFrame frame{PathFrame::kTrocar};  // trocar | world
+  PathType type{PathType::kPolyline};   // polyline | helix | circle | csv
+  std::vector<Eigen::Vector3d> points;  // m, in `frame`: polyline points, or the rows of the CSV
+  HelixConfig helix;                    // helix / circle parameters
+  std::string file;                     // csv: as written (relative to the scenario's folder)
+  std::string file_resolved;            // csv: the path that was read
+};
+
+/// `expect:` section: optional thresholds a run must meet (exit code 4 when one fails).
+struct ExpectConfig {
+  std::optional<double> rcm_error_max;      // m
+  std::optional<double> rcm_error_rms;      // m
+  std::optional<double> path_error_rms;     // m
+  std::optional<double> path_error_std;     // m
+  std::optional<double> path_error_max;     // m
+  std::optional<double> trocar_force_max;   // N
+  std::optional<double> path_progress_min;  // 1, fraction of the path length in [0, 1]
+};
+
+/// One simulation run. Every field has its default; only `path` is required in a file.
+struct Scenario {
+  std::string name{"unnamed"};  // file-name token [A-Za-z0-9_.-]+, used in output names
+  Mode mode{Mode::kDynamic};    // kinematic | dynamic
+  KinematicConfig kinematic;
+  double duration{60.0};  // s, upper bound; the run ends earlier at the path's end (> 0)
+  ControlConfig control;
+  PhysicsConfig physics;
+  RobotConfig robot;
+  ToolConfig tool;
+  TrocarConfig trocar;
+  PathConfig path;
+  WatchdogConfig watchdog;
+  OutputConfig output;
+  ExpectConfig expect;
+
+  std::string source{"<scenario>"};      // file the scenario came from (for messages)
+  std::vector<ParamOverride> overrides;  // --param overrides applied on top of the file
+
+  /// Checks every value range and the cross-field rules (gain times period, physics step, path
+  /// geometry via pathPointsWorld()); throws ScenarioError naming `source`, the key path, the value
+  /// and what was expected. Arm-dependent checks are in validateAgainstArm().
+  void validate() const;
+
+  /// The tool as the control core sees it (axis along the flange z-axis).
+  control::ToolModel toolModel() const;
+};
+
+/// The YAML spelling of an enum value ("kinematic", "pose", "analytic", "trocar", "helix", ...).
+const char* toString(Mode v);
+const char* toString(KinematicIntegration v);
+const char* toString(NullspaceMethod v);
+const char* toString(PathFrame v);
+const char* toString(PathType v);
+const char* toString(CameraView v);
+
+}  // namespace rcmsim::scenario

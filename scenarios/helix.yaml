@@ -1,0 +1,34 @@
+# A generated helix: 8 mm straight entry, a 4 mm radial lead-in, then 2 turns of radius 4 mm
+# descending 4 mm per turn (~63 mm of path in total, 16 mm deep).
+name: helix-dynamic              # file-name token, used in output names
+mode: dynamic                    # kinematic | dynamic
+duration: 60                     # s, upper bound; the run ends earlier at the path's end
+control:
+  # gains for a 1 kHz dynamic loop (not the paper's dead-beat kinematic gains)
+  period: 0.001                  # s, control period
+  lambda: 5                      # 1/s, alignment gain
+  approach_gain: 1.0             # 1/s, tip-to-incision gain in the approach phase
+  beta: -5                       # 1/s, return-to-path gain (negative)
+  v_tissue: 0.003                # m/s, speed along the path
+  approach_tolerance: 1.0e-4     # m
+physics:
+  timestep: 0.001                # s, MuJoCo step
+robot:
+  initial_q: [0, -0.3, 0, -2.2, 0, 2.0, 0.8]   # rad, joints 1..7
+tool:
+  length: 0.20                   # m, flange to tip
+  radius: 0.003                  # m
+trocar:
+  position: [0.55, 0.0, 0.25]    # m, world: the incision point
+  normal: [0, 0, 1]              # outward normal, world
+path:
+  frame: trocar                  # helix and circle paths are generated in the trocar frame
+  type: helix
+  entry_depth: 0.008             # m, straight entry along -z before the helix
+  radius: 0.004                  # m, helix radius
+  pitch: 0.004                   # m per turn, descent per turn
+  turns: 2                       # number of turns
+  points_per_turn: 64            # polyline points per turn
+expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  rcm_error_max: 5.0e-5          # m
+  path_error_rms: 5.0e-5         # m

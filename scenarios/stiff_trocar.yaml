@@ -1,0 +1,42 @@
+# A stiff trocar mount (2000 N/m): small mount deflection, larger forces on the shaft.
+name: stiff_trocar             # file-name token, used in output names
+mode: dynamic                    # kinematic | dynamic
+duration: 60                     # s, upper bound; the run ends earlier at the path's end
+control:
+  # gains for a 1 kHz dynamic loop (not the paper's dead-beat kinematic gains)
+  period: 0.001                  # s, control period
+  lambda: 5                      # 1/s, alignment gain
+  approach_gain: 1.0             # 1/s, tip-to-incision gain in the approach phase
+  beta: -5                       # 1/s, return-to-path gain (negative)
+  v_tissue: 0.003                # m/s, speed along the path
+  approach_tolerance: 1.0e-4     # m
+physics:
+  timestep: 0.001                # s, MuJoCo step
+robot:
+  initial_q: [0, -0.3, 0, -2.2, 0, 2.0, 0.8]   # rad, joints 1..7
+tool:
+  length: 0.20                   # m, flange to tip
+  radius: 0.003                  # m
+trocar:
+  position: [0.55, 0.0, 0.25]    # m, world: the nominal incision point
+  normal: [0, 0, 1]              # outward normal, world
+  stiffness: 2000                  # N/m, lateral mount stiffness
+  damping: 20                    # N s/m, lateral mount damping
+  normal_stiffness: 2000           # N/m, along the normal
+  normal_damping: 20             # N s/m, along the normal
+path:
+  frame: trocar
+  type: polyline
+  points:                        # m, trocar frame: the default path (~64 mm)
+    - [0.000,  0.000,  0.000]
+    - [0.000,  0.000, -0.006]
+    - [0.004,  0.000, -0.012]
+    - [0.008,  0.005, -0.018]
+    - [0.006,  0.011, -0.024]
+    - [0.000,  0.013, -0.029]
+    - [-0.006, 0.009, -0.034]
+    - [-0.007, 0.002, -0.039]
+    - [-0.002, -0.003, -0.043]
+expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  rcm_error_max: 5.0e-5          # m
+  path_error_rms: 5.0e-5         # m

@@ -1,0 +1,226 @@
+#include "rcmsim/scenario/scenario.hpp"
+
+#include <cmath>
+
+#include "message_format.hpp"
+#include "rcmsim/scenario/path_points.hpp"
+#include "rcmsim/scenario/scenario_error.hpp"
+
+namespace rcmsim::scenario {
+namespace {
+
+using detail::formatNumber;
+
+// range checks that name the key, the value and the expectation
+class Checker {
+ public:
+  explicit Checker(const Scenario& s) : s_(s) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    throw ScenarioError(s_.source, key, message + detail::overrideNote(s_.overrides, key));
+  }
+  void finite(const std::string& key, double v, const std::string& unit) const {
+    if (!std::isfinite(v)) fail(key, formatNumber(v) + " must be a finite number (" + unit + ")");
+  }
+  void positive(const std::string& key, double v, const std::string& unit) const {
+    finite(key, v, unit);
+    if (!(v > 0.0)) fail(key, formatNumber(v) + " must be > 0 " + unit);
+  }
+  void nonNegative(const std::string& key, double v, const std::string& unit) const {
+    finite(key, v, unit);
+    if (!(v >= 0.0)) fail(key, formatNumber(v) + " must be >= 0 " + unit);
+  }
+  void negative(const std::string& key, double v, const std::string& unit) const {
+    finite(key, v, unit);
+    if (!(v < 0.0)) fail(key, formatNumber(v) + " must be < 0 " + unit);
+  }
+  void inRange(const std::string& key, double v, double lo, double hi,
+               const std::string& unit) const {
+    finite(key, v, unit);
+    if (!(v >= lo && v <= hi)) {
+      fail(key, formatNumber(v) + " must be in [" + formatNumber(lo) + ", " + formatNumber(hi) +
+                    "] " + unit);
+    }
+  }
+  void finiteVector(const std::string& key, const Eigen::Vector3d& v,
+                    const std::string& unit) const {
+    for (int i = 0; i < 3; ++i) finite(key + "[" + std::to_string(i) + "]", v[i], unit);
+  }
+  // the explicit Euler step of e' = -k e is stable (and not oscillating past dead-beat twice) for
+  // k * period <= 2
+  void eulerStable(const std::string& key, double gain, double period) const {
+    if (std::abs(gain) * period > 2.0 + 1e-12) {
+      fail(key, formatNumber(gain) + " 1/s with control.period " + formatNumber(period) +
+                    " s gives |gain|*period = " + formatNumber(std::abs(gain) * period) +
+                    ", must be <= 2 (the discrete loop diverges)");
+    }
+  }
+  void evenPixels(const std::string& key, int v) const {
+    if (v < 16 || v > 4096 || v % 2 != 0) {
+      fail(key, std::to_string(v) + " must be an even number of px in [16, 4096]");
+    }
+  }
+
+ private:
+  const Scenario& s_;
+};
+
+bool isSafeNameChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.' || c == '-';
+}
+
+}  // namespace
+
+void Scenario::validate() const {
+  const Checker c(*this);
+
+  // name: a safe file-name token
+  bool safe = !name.empty() && name != "." && name != "..";
+  for (char ch : name) safe = safe && isSafeNameChar(ch);
+  if (!safe) c.fail("name", "'" + name + "' must be a file-name token [A-Za-z0-9_.-]+");
+
+  c.positive("duration", duration, "s");
+
+  // control: gains and the discrete-time stability of each first-order loop
+  c.positive("control.period", control.period, "s");
+  if (control.period > 1.0)
+    c.fail("control.period", formatNumber(control.period) + " must be <= 1 s");
+  c.positive("control.lambda", control.lambda, "1/s");
+  c.eulerStable("control.lambda", control.lambda, control.period);
+  c.positive("control.approach_gain", control.approach_gain, "1/s");
+  c.eulerStable("control.approach_gain", control.approach_gain, control.period);
+  c.negative("control.beta", control.beta, "1/s");
+  c.eulerStable("control.beta", control.beta, control.period);
+  c.positive("control.v_tissue", control.v_tissue, "m/s");
+  c.positive("control.approach_tolerance", control.approach_tolerance, "m");
+  c.nonNegative("control.damping", control.damping, "(DLS damping)");
+  c.nonNegative("control.joint_limit_gain", control.joint_limit_gain, "1/s");
+  c.eulerStable("control.joint_limit_gain", control.joint_limit_gain, control.period);
+
+  // physics: the control period is a whole number of MuJoCo steps
+  c.positive("physics.timestep", physics.timestep, "s");
+  if (mode == Mode::kDynamic) {
+    const double ratio = control.period / physics.timestep;
+    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
+      c.fail("physics.timestep", formatNumber(physics.timestep) + " s must divide control.period " +
+                                     formatNumber(control.period) + " s a whole number of times");
+    }
+  }
+
+  for (int i = 0; i < control::kArmDof; ++i) {
+    c.finite("robot.initial_q[" + std::to_string(i) + "]", robot.initial_q[i], "rad");
+  }
+
+  c.positive("tool.length", tool.length, "m");
+  c.positive("tool.radius", tool.radius, "m");
+  if (!(tool.radius < tool.length)) {
+    c.fail("tool.radius", formatNumber(tool.radius) + " must be < tool.length " +
+                              formatNumber(tool.length) + " m");
+  }
+
+  // trocar
+  c.finiteVector("trocar.position", trocar.position, "m");
+  c.finiteVector("trocar.normal", trocar.normal, "1");
+  if (!(trocar.normal.norm() > 1e-9)) {
+    c.fail("trocar.normal", detail::formatVector(trocar.normal) + " must be a non-zero vector");
+  }
+  c.positive("trocar.stiffness", trocar.stiffness, "N/m");
+  c.nonNegative("trocar.damping", trocar.damping, "N s/m");
+  c.nonNegative("trocar.clearance", trocar.clearance, "m");
+  if (trocar.normal_stiffness)
+    c.positive("trocar.normal_stiffness", *trocar.normal_stiffness, "N/m");
+  if (trocar.normal_damping)
+    c.nonNegative("trocar.normal_damping", *trocar.normal_damping, "N s/m");
+
+  c.positive("watchdog.rcm_error_limit", watchdog.rcm_error_limit, "m");
+  c.positive("watchdog.trocar_force_limit", watchdog.trocar_force_limit, "N");
+
+  // output
+  c.evenPixels("output.width", output.width);
+  c.evenPixels("output.height", output.height);
+  if (output.fps < 1 || output.fps > 240) {
+    c.fail("output.fps", std::to_string(output.fps) + " must be in [1, 240] frames per second");
+  }
+  if (output.log_every < 1) {
+    c.fail("output.log_every", std::to_string(output.log_every) + " must be >= 1 control steps");
+  }
+  c.finiteVector("output.free_camera.lookat", output.free_camera.lookat, "m");
+  c.positive("output.free_camera.distance", output.free_camera.distance, "m");
+  c.finite("output.free_camera.azimuth", output.free_camera.azimuth, "deg");
+  c.inRange("output.free_camera.elevation", output.free_camera.elevation, -90.0, 90.0, "deg");
+
+  // expect thresholds
+  const auto threshold = [&](const char* key, const std::optional<double>& v, const char* unit) {
+    if (v) c.nonNegative(std::string("expect.") + key, *v, unit);
+  };
+  threshold("rcm_error_max", expect.rcm_error_max, "m");
+  threshold("rcm_error_rms", expect.rcm_error_rms, "m");
+  threshold("path_error_rms", expect.path_error_rms, "m");
+  threshold("path_error_std", expect.path_error_std, "m");
+  threshold("path_error_max", expect.path_error_max, "m");
+  threshold("trocar_force_max", expect.trocar_force_max, "N");
+  if (expect.path_progress_min) {
+    c.inRange("expect.path_progress_min", *expect.path_progress_min, 0.0, 1.0, "(fraction)");
+  }
+
+  // path: generator parameters, then the geometry of the resulting polyline
+  if (path.type == PathType::kHelix || path.type == PathType::kCircle) {
+    c.positive("path.entry_depth", path.helix.entry_depth, "m");
+    c.positive("path.radius", path.helix.radius, "m");
+    if (path.type == PathType::kHelix) c.positive("path.pitch", path.helix.pitch, "m per turn");
+    c.positive("path.turns", path.helix.turns, "turns");
+    if (path.helix.points_per_turn < 3) {
+      c.fail("path.points_per_turn", std::to_string(path.helix.points_per_turn) + " must be >= 3");
+    }
+    if (path.helix.turns * path.helix.points_per_turn > 1e6) {
+      c.fail("path.turns", formatNumber(path.helix.turns) + " turns at " +
+                               std::to_string(path.helix.points_per_turn) +
+                               " points per turn must give <= 1e6 points");
+    }
+  }
+  (void)pathPointsTrocar(*this);
+}
+
+control::ToolModel Scenario::toolModel() const {
+  control::ToolModel t;
+  t.length = tool.length;
+  t.radius = tool.radius;
+  t.axis_F = Eigen::Vector3d::UnitZ();
+  return t;
+}
+
+const char* toString(Mode v) { return v == Mode::kKinematic ? "kinematic" : "dynamic"; }
+const char* toString(KinematicIntegration v) {
+  return v == KinematicIntegration::kPose ? "pose" : "joint";
+}
+const char* toString(NullspaceMethod v) {
+  return v == NullspaceMethod::kAnalytic ? "analytic" : "svd";
+}
+const char* toString(PathFrame v) { return v == PathFrame::kTrocar ? "trocar" : "world"; }
+const char* toString(PathType v) {
+  switch (v) {
+    case PathType::kPolyline:
+      return "polyline";
+    case PathType::kHelix:
+      return "helix";
+    case PathType::kCircle:
+      return "circle";
+    case PathType::kCsv:
+      return "csv";
+  }
+  return "?";
+}
+const char* toString(CameraView v) {
+  switch (v) {
+    case CameraView::kOverview:
+      return "overview";
+    case CameraView::kIncision:
+      return "incision";
+    case CameraView::kFree:
+      return "free";
+  }
+  return "?";
+}
+
+}  // namespace rcmsim::scenario

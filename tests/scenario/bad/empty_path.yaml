@@ -1,0 +1,3 @@
+# an empty path
+path:
+  points: []

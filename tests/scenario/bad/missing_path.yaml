@@ -1,0 +1,2 @@
+# no path section
+name: nopath

@@ -1,0 +1,5 @@
+# NaN gain
+control:
+  beta: .nan
+path:
+  points: [[0, 0, 0], [0, 0, -0.01], [0.002, 0, -0.02]]

@@ -1,0 +1,4 @@
+# misspelt mode
+mode: dynamc
+path:
+  points: [[0, 0, 0], [0, 0, -0.01], [0.002, 0, -0.02]]
