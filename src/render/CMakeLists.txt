@@ -1,1 +1,17 @@
-# rcmsim_render: filled in by its issue
+# rcmsim_render: OSMesa off-screen frames, overlays, ffmpeg video, PNG plots
+
+# plain library paths (not a pkg-config imported target), so that the exported static
+# rcmsim::render links in a consumer project without extra find modules
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+set(RCMSIM_OSMESA_LIB ${OSMESA_LIBRARY})
+find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
+find_library(LODEPNG_LIBRARY lodepng REQUIRED)
+
+rcmsim_library(NAME render
+  SOURCES camera_spec.cpp gl_context.cpp live_figure.cpp overlay_state.cpp plot_canvas.cpp
+          plots.cpp png_writer.cpp scene_decor.cpp scene_renderer.cpp snapshot.cpp
+          video_config.cpp video_encoder.cpp video_recorder.cpp
+  PUBLIC_LIBS mujoco::mujoco Eigen3::Eigen
+  PRIVATE_LIBS ${RCMSIM_OSMESA_LIB} ${LODEPNG_LIBRARY} Threads::Threads)
+target_include_directories(rcmsim_render PRIVATE ${LODEPNG_INCLUDE_DIR})

@@ -1,0 +1,76 @@
+// Off-screen renderer of a MuJoCo model: GL context, mjvScene and mjrContext in one RAII owner.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+
+#include "rcmsim/render/camera_spec.hpp"
+#include "rcmsim/render/overlay_state.hpp"
+
+namespace rcmsim::render {
+
+class SceneDecor;
+class LiveErrorFigure;
+
+/// Options fixed when a SceneRenderer is created.
+struct RendererOptions {
+  bool shadows{false};      ///< render light shadows (about 2.5x slower with llvmpipe)
+  bool reflections{false};  ///< render reflective floors
+  int extra_geoms{0};       ///< scene geoms reserved beyond model geoms + SceneDecor::kMaxGeoms
+};
+
+/// What one frame shows: a main view, optionally split with a second view side by side.
+///
+/// Side by side keeps the output size: the frame is split into a left half (main camera) and a
+/// right half (second camera), each (width/2) x height pixels.
+struct FrameLayout {
+  CameraSpec main;                                   ///< left (or only) view
+  bool side_by_side{false};                          ///< split the frame in two views
+  CameraSpec second{CameraSpec::named("incision")};  ///< right view when side_by_side
+  bool overlay_text{true};                           ///< draw time, phase and errors
+  bool live_plot{true};                              ///< draw the live error figure
+};
+
+/// Renders frames of a model off-screen with OSMesa (software OpenGL) through MuJoCo's
+/// mjr_* renderer, reading them back as packed RGB bytes, bottom row first (OpenGL order).
+///
+/// Preconditions: the model outlives the renderer; every call comes from one thread.
+/// When the model's <visual><global offwidth/offheight> is smaller than the requested size, a
+/// private copy of the model with a large enough off-screen buffer is used for the GL context
+/// (the caller's model and data are still used for the scene). Rendering never changes the
+/// physics: mjv_updateScene reads mjData and only uses its scratch stack, which is restored.
+class SceneRenderer {
+ public:
+  /// Creates the GL context and scene for frames of width x height pixels (> 0); throws
+  /// RenderError on bad sizes or when OpenGL cannot be set up.
+  SceneRenderer(const mjModel* m, int width, int height, const RendererOptions& options = {});
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Frame width in pixels.
+  int width() const { return width_; }
+  /// Frame height in pixels.
+  int height() const { return height_; }
+
+  /// Checks and resolves the cameras of a layout once; throws RenderError on unknown names.
+  void setLayout(const FrameLayout& layout);
+
+  /// Renders one frame of state d with the current layout, adding decor (may be null), the
+  /// overlay text and the live figure (may be null), and reads it into rgb_out, which must
+  /// hold width*height*3 bytes (rows bottom-up). Allocates nothing.
+  void renderFrame(mjData* d, const SceneDecor* decor, const OverlayState* overlay,
+                   LiveErrorFigure* figure, unsigned char* rgb_out);
+
+  /// Number of geoms in the scene after the last frame (model + decor).
+  int lastGeomCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int width_;
+  int height_;
+};
+
+}  // namespace rcmsim::render
