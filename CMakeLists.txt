@@ -24,6 +24,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(Threads REQUIRED)
+include(cmake/rcmsimMujocoFix.cmake)
 
 # warnings live on an interface target so that every rcmsim target gets the same set
 add_library(rcmsim_warnings INTERFACE)
@@ -68,5 +69,6 @@ configure_package_config_file(cmake/rcmsimConfig.cmake.in
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfigVersion.cmake"
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfig.cmake"
+              cmake/rcmsimMujocoFix.cmake
               "${CMAKE_CURRENT_BINARY_DIR}/rcmsimConfigVersion.cmake"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rcmsim)

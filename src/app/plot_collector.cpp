@@ -19,7 +19,8 @@ void PlotCollector::onStep(const run::StepSample& s) {
   if (k_++ % stride_ != 0) return;
   t_s.push_back(s.t_s);
   rcm_error_m.push_back(s.control->rcm_error_m);
-  path_error_m.push_back(s.path_error_m);
+  // in the approach the second task is the tip-to-incision error |TR| (the paper's Fig. 5a)
+  path_error_m.push_back(insertion ? s.path_error_m : s.control->tip_to_incision_m);
   p_WT.push_back(s.control->p_WT);
 }
 

@@ -1,1 +1,18 @@
-# tests for rcmsim_app (command line)
+# tests for the command line (rcmsim::app): they drive the built rcmsim binary as a user would
+foreach(t cli_bad_input cli_run cli_sweep)
+  rcmsim_test(${t}_test ${t}_test.cpp LIBS rcmsim::app)
+  target_compile_definitions(${t}_test PRIVATE RCMSIM_BINARY="$<TARGET_FILE:rcmsim>")
+  add_dependencies(${t}_test rcmsim)
+endforeach()
+rcmsim_test(sweep_grid_test sweep_grid_test.cpp LIBS rcmsim::app)
+
+# every shipped scenario is a regression test: it must meet its own `expect` thresholds
+# (exit 0) within a shortened run that still goes well into the insertion
+file(GLOB _scenarios RELATIVE ${RCMSIM_SOURCE_SCENARIO_DIR} ${RCMSIM_SOURCE_SCENARIO_DIR}/*.yaml)
+foreach(sc IN LISTS _scenarios)
+  get_filename_component(_name ${sc} NAME_WE)
+  add_test(NAME scenario_expect_${_name}
+    COMMAND rcmsim run ${RCMSIM_SOURCE_SCENARIO_DIR}/${sc} --quiet --no-plots
+            --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_runs/${_name})
+  set_tests_properties(scenario_expect_${_name} PROPERTIES LABELS "scenario" TIMEOUT 300)
+endforeach()

@@ -19,7 +19,7 @@ class PlotCollector : public run::StepObserver {
 
   std::vector<double> t_s;             ///< s
   std::vector<double> rcm_error_m;     ///< m
-  std::vector<double> path_error_m;    ///< m (NaN in the approach)
+  std::vector<double> path_error_m;    ///< m; in the approach: second-task error |TR|
   std::vector<Eigen::Vector3d> p_WT;   ///< m, tool tip in the world
   double t_switch_s{-1.0};             ///< s, first insertion step (-1: never)
 

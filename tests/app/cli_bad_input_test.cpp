@@ -1,0 +1,111 @@
+// Bad input through the command line: exit 2, one error line naming the file and key, and no
+// output folder. The fixtures are the scenario loader's (tests/scenario/bad).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli_test_util.hpp"
+
+namespace rcmsim::testing {
+namespace {
+
+const std::string kBad = RCMSIM_TEST_DIR "/scenario/bad/";
+const std::string kScenarios = RCMSIM_SCENARIO_DIR "/";
+
+struct BadCase {
+  std::string file;
+  std::string key;  // must appear in the message
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliBadInput, ExitTwoOneLineNoOutput) {
+  const BadCase& c = GetParam();
+  ScratchDir tmp("bad_" + std::filesystem::path(c.file).stem().string());
+  const std::string out = tmp / "out";
+  const CommandResult r = rcmsim("run '" + kBad + c.file + "' --quiet --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(c.file), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(c.key), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "output folder created for bad input";
+  // validate agrees
+  const CommandResult v = rcmsim("validate '" + kBad + c.file + "'", tmp);
+  EXPECT_EQ(v.status, 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, CliBadInput,
+    ::testing::Values(BadCase{"unknown_key.yaml", "unknown key"}, BadCase{"typo_lambda.yaml", "did you mean 'lambda'"},
+                      BadCase{"wrong_type.yaml", "trocar.stiffness"},
+                      BadCase{"negative_stiffness.yaml", "trocar.stiffness"},
+                      BadCase{"empty_path.yaml", "path"}, BadCase{"repeated_points.yaml", "path.points"},
+                      BadCase{"nan_value.yaml", "nan"}, BadCase{"joint_out_of_limits.yaml", "robot.initial_q"},
+                      BadCase{"unknown_mode.yaml", "mode"}, BadCase{"point_outside.yaml", "path.points"},
+                      BadCase{"unreachable_trocar.yaml", "trocar.position"},
+                      BadCase{"syntax_error.yaml", "YAML"}, BadCase{"not_at_incision.yaml", "path.points[0]"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      return std::filesystem::path(info.param.file).stem().string();
+    });
+
+TEST(CliBadInput, MissingFile) {
+  ScratchDir tmp("bad_missing");
+  const std::string out = tmp / "out";
+  const CommandResult r = rcmsim("run '" + kBad + "does_not_exist.yaml' --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("does_not_exist.yaml"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliBadInput, BadParamOverrideNamesKey) {
+  ScratchDir tmp("bad_param");
+  const std::string out = tmp / "out";
+  const CommandResult r =
+      rcmsim("run '" + kScenarios + "paper_replication.yaml' --param control.beta=3 --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("control.beta"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliBadInput, UnwritableOutputFolder) {
+  ScratchDir tmp("bad_outdir");
+  const CommandResult r = rcmsim("run '" + kScenarios + "paper_replication.yaml' --out /proc/rcmsim_out", tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("/proc"), std::string::npos) << r.err;
+}
+
+TEST(CliBadInput, OddFrameSizeIsRejectedBeforeTheRun) {
+  ScratchDir tmp("bad_odd");
+  const std::string out = tmp / "out";
+  const CommandResult r = rcmsim(
+      "run '" + kScenarios + "paper_replication.yaml' --video --param output.width=641 --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("output.width"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliBadInput, MissingFfmpegIsRejectedBeforeTheRun) {
+  ScratchDir tmp("bad_ffmpeg");
+  const std::string out = tmp / "out";
+  const CommandResult r = runShell(std::string("PATH=/nonexistent '") + RCMSIM_BINARY + "' run '" + kScenarios +
+                                       "paper_replication.yaml' --video --out '" + out + "'",
+                                   tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("ffmpeg"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliUsage, UnknownCommandAndOptionExitOne) {
+  ScratchDir tmp("usage");
+  EXPECT_EQ(rcmsim("frobnicate", tmp).status, 1);
+  EXPECT_EQ(rcmsim("run '" + kScenarios + "default.yaml' --frob", tmp).status, 1);
+  const CommandResult h = rcmsim("--help", tmp);
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("Exit status"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rcmsim::testing

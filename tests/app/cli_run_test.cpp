@@ -1,0 +1,112 @@
+// Whole runs through the command line: outputs, determinism, exit statuses, video invariance.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_test_util.hpp"
+
+namespace rcmsim::testing {
+namespace {
+
+const std::string kScenarios = RCMSIM_SCENARIO_DIR "/";
+
+// metrics.json without its wall-clock fields (the only values allowed to differ between runs)
+std::string withoutWallClock(const std::string& json) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < json.size()) {
+    const auto eol = json.find('\n', pos);
+    const std::string line = json.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos + 1);
+    if (line.find("\"wall_time_s\"") == std::string::npos && line.find("\"realtime_factor\"") == std::string::npos) {
+      out += line;
+    }
+    if (eol == std::string::npos) break;
+    pos = eol + 1;
+  }
+  return out;
+}
+
+TEST(CliRun, KinematicRunWritesEveryOutput) {
+  ScratchDir tmp("run_outputs");
+  const std::string out = tmp / "out";
+  const CommandResult r = rcmsim("run '" + kScenarios + "paper_replication.yaml' --quiet --out '" + out + "'", tmp);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  for (const char* f : {"metrics.json", "timeseries.csv", "errors.png", "path.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out + "/timeseries.csv.tmp"));
+  const std::string m = readFile(out + "/metrics.json");
+  EXPECT_NE(m.find("\"completed\": true"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"trocar_force_n\": null"), std::string::npos) << "kinematic mode has no trocar";
+  EXPECT_EQ(jsonNumber(m, "insertion.path_progress"), 1.0);
+  // the summary names the scenario
+  EXPECT_NE(r.out.find("paper_replication"), std::string::npos);
+}
+
+TEST(CliRun, SameScenarioTwiceIsBitIdentical) {
+  ScratchDir tmp("run_determinism");
+  for (const std::string sc : {"paper_replication.yaml", "default.yaml"}) {
+    const std::string a = tmp / ("a_" + sc), b = tmp / ("b_" + sc);
+    const std::string args = "run '" + kScenarios + sc + "' --quiet --no-plots --max-time 9 --out ";
+    ASSERT_LE(rcmsim(args + "'" + a + "'", tmp).status, 4);
+    ASSERT_LE(rcmsim(args + "'" + b + "'", tmp).status, 4);
+    const std::string ca = readFile(a + "/timeseries.csv"), cb = readFile(b + "/timeseries.csv");
+    ASSERT_GT(ca.size(), 1000u) << sc;
+    EXPECT_TRUE(ca == cb) << sc << ": timeseries.csv differs between two identical runs";
+    EXPECT_EQ(withoutWallClock(readFile(a + "/metrics.json")), withoutWallClock(readFile(b + "/metrics.json")));
+  }
+}
+
+TEST(CliRun, VideoDoesNotChangeTheSimulation) {
+  ScratchDir tmp("run_video");
+  const std::string a = tmp / "plain", b = tmp / "video";
+  const std::string args = "run '" + kScenarios + "default.yaml' --quiet --no-plots --max-time 8 --param output.width=320 --param output.height=240 --out ";
+  const CommandResult ra = rcmsim(args + "'" + a + "'", tmp);
+  const CommandResult rb = rcmsim(args + "'" + b + "' --video", tmp);
+  ASSERT_EQ(ra.status, rb.status) << ra.err << rb.err;
+  EXPECT_TRUE(readFile(a + "/timeseries.csv") == readFile(b + "/timeseries.csv"));
+  EXPECT_EQ(withoutWallClock(readFile(a + "/metrics.json")), withoutWallClock(readFile(b + "/metrics.json")));
+
+  // the video is H.264 / yuv420p at the requested size with duration x fps +- 1 frames
+  const CommandResult probe = runShell(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=nw=1 '" + b + "/video.mp4'",
+      tmp);
+  ASSERT_EQ(probe.status, 0) << probe.err;
+  EXPECT_NE(probe.out.find("codec_name=h264"), std::string::npos) << probe.out;
+  EXPECT_NE(probe.out.find("pix_fmt=yuv420p"), std::string::npos);
+  EXPECT_NE(probe.out.find("width=320"), std::string::npos);
+  EXPECT_NE(probe.out.find("height=240"), std::string::npos);
+  const auto p = probe.out.find("nb_read_frames=");
+  ASSERT_NE(p, std::string::npos);
+  const long frames = std::strtol(probe.out.c_str() + p + 15, nullptr, 10);
+  const double sim_time = jsonNumber(readFile(b + "/metrics.json"), "sim_time_s");
+  EXPECT_NEAR(static_cast<double>(frames), sim_time * 30.0, 1.0 + 1e-9) << "frames " << frames;
+}
+
+TEST(CliRun, ExpectFailureExitsFour) {
+  ScratchDir tmp("run_expect");
+  const CommandResult r = rcmsim("run '" + kScenarios + "paper_replication.yaml' --quiet --no-plots --param expect.rcm_error_max=1e-15 --out '" + (tmp / "o") + "'", tmp);
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("rcm_error_max"), std::string::npos) << r.err;
+  EXPECT_NE(readFile(tmp / "o/metrics.json").find("\"passed\": false"), std::string::npos);
+}
+
+TEST(CliRun, WatchdogAbortExitsThreeWithIncompleteMetricsAndPlayableVideo) {
+  ScratchDir tmp("run_abort");
+  const std::string out = tmp / "o";
+  // a 1 um RCM limit trips as soon as the insertion starts
+  const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --quiet --video --param output.width=160 --param output.height=120 --param watchdog.rcm_error_limit=1e-9 --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("watchdog"), std::string::npos) << r.err;
+  const std::string m = readFile(out + "/metrics.json");
+  EXPECT_NE(m.find("\"completed\": false"), std::string::npos) << m;
+  EXPECT_NE(m.find("watchdog"), std::string::npos);
+  const CommandResult probe = runShell("ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '" + out + "/video.mp4'", tmp);
+  EXPECT_EQ(probe.status, 0) << probe.err;
+  EXPECT_NE(probe.out.find("h264"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rcmsim::testing

@@ -1,0 +1,58 @@
+// `rcmsim sweep` / `sweep-merge`: rows are the same to the bit for any --jobs and sharding, and a
+// failed point is recorded without stopping the sweep.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cli_test_util.hpp"
+
+namespace rcmsim::testing {
+namespace {
+
+const std::string kScenarios = RCMSIM_SCENARIO_DIR "/";
+
+TEST(CliSweep, JobsAndShardsGiveTheSameFile) {
+  ScratchDir tmp("sweep");
+  // beta = 3 is invalid (must be < 0): that point fails with status 2 and the others still run
+  const std::string base = "sweep '" + kScenarios + "paper_replication.yaml' --quiet "
+                           "--param control.beta=-10,-5,3 --param control.v_tissue=0.002:0.004:2 ";
+  ASSERT_EQ(rcmsim(base + "--jobs 1 --out '" + (tmp / "j1") + "'", tmp).status, 0);
+  ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "j2") + "'", tmp).status, 0);
+  for (int i = 1; i <= 2; ++i) {
+    const CommandResult r = rcmsim(base + "--jobs 2 --shard " + std::to_string(i) + "/2 --out '" +
+                                       (tmp / ("s" + std::to_string(i))) + "'", tmp);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const CommandResult m = rcmsim("sweep-merge --out '" + (tmp / "merged.csv") + "' '" + (tmp / "s2/sweep.csv") +
+                                     "' '" + (tmp / "s1/sweep.csv") + "'", tmp);
+  ASSERT_EQ(m.status, 0) << m.err;
+
+  const std::string j1 = readFile(tmp / "j1/sweep.csv");
+  EXPECT_EQ(lineCount(j1), 2 + 6);  // comment, header, 6 points
+  EXPECT_TRUE(j1 == readFile(tmp / "j2/sweep.csv")) << "--jobs 1 and --jobs 2 differ";
+  EXPECT_TRUE(j1 == readFile(tmp / "merged.csv")) << "merged shards differ from the single sweep";
+  EXPECT_NE(j1.find(",3,0.002,2,"), std::string::npos) << "the invalid point is recorded with status 2\n" << j1;
+  EXPECT_NE(j1.find("control.beta"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(tmp / "j1/sweep.partial.csv"));
+}
+
+TEST(CliSweep, MergeRejectsIncompleteShards) {
+  ScratchDir tmp("sweep_merge");
+  const std::string base = "sweep '" + kScenarios + "paper_replication.yaml' --quiet --param control.beta=-10,-5 ";
+  ASSERT_EQ(rcmsim(base + "--shard 1/2 --out '" + (tmp / "s1") + "'", tmp).status, 0);
+  const CommandResult m = rcmsim("sweep-merge --out '" + (tmp / "m.csv") + "' '" + (tmp / "s1/sweep.csv") + "'", tmp);
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("missing"), std::string::npos) << m.err;
+}
+
+TEST(CliSweep, DynamicPointsShareOrRebuildTheModelWithoutChangingResults) {
+  ScratchDir tmp("sweep_dyn");
+  const std::string base = "sweep '" + kScenarios + "default.yaml' --quiet --set duration=2 "
+                           "--param trocar.stiffness=300,600 ";
+  ASSERT_EQ(rcmsim(base + "--jobs 1 --out '" + (tmp / "a") + "'", tmp).status, 0);
+  ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "b") + "'", tmp).status, 0);
+  EXPECT_TRUE(readFile(tmp / "a/sweep.csv") == readFile(tmp / "b/sweep.csv"));
+}
+
+}  // namespace
+}  // namespace rcmsim::testing

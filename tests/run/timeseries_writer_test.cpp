@@ -1,0 +1,90 @@
+#include "rcmsim/run/timeseries_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace rcmsim::run {
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("rcmsim_ts_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+TEST(TimeseriesWriter, HeaderNamesUnitsAndRequiredColumns) {
+  const auto h = split(TimeseriesWriter::header());
+  for (const char* c : {"t_s", "phase", "rcm_error_m", "path_error_m", "tip_x_m", "tip_y_m", "tip_z_m",
+                        "q1_rad", "q7_rad", "qd_cmd1_rad_s", "qd_cmd7_rad_s", "trocar_force_n"}) {
+    EXPECT_NE(std::find(h.begin(), h.end(), c), h.end()) << c;
+  }
+}
+
+TEST(TimeseriesWriter, RowsRoundTripExactlyAndAppearOnlyAfterFinish) {
+  const auto dir = scratch("rt");
+  const auto path = (dir / "timeseries.csv").string();
+  TimeseriesRow r;
+  r.t_s = 0.1 * 3;
+  r.rcm_error_m = 1.2345678901234567e-7;
+  r.path_error_m = std::numeric_limits<double>::quiet_NaN();
+  r.q_rad << 0.1, -0.2, 0.3, -2.0, 0.5, 2.1, 0.7;
+  r.trocar_force_n = 0.25;
+  {
+    TimeseriesWriter w(path);
+    w.write(r);
+    w.write(r);
+    EXPECT_FALSE(std::filesystem::exists(path));  // still under the temporary name
+    w.finish();
+    EXPECT_EQ(w.rows(), 2);
+  }
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  const auto h = split(header), f = split(line);
+  ASSERT_EQ(h.size(), f.size());
+  auto col = [&](const std::string& name) {
+    return f[std::find(h.begin(), h.end(), name) - h.begin()];
+  };
+  EXPECT_EQ(std::strtod(col("t_s").c_str(), nullptr), r.t_s);
+  EXPECT_EQ(std::strtod(col("rcm_error_m").c_str(), nullptr), r.rcm_error_m);
+  EXPECT_EQ(col("path_error_m"), "");  // NaN is an empty field
+  EXPECT_EQ(std::strtod(col("q4_rad").c_str(), nullptr), -2.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TimeseriesWriter, AbandonedWriterLeavesNoFile) {
+  const auto dir = scratch("abandon");
+  const auto path = (dir / "timeseries.csv").string();
+  {
+    TimeseriesWriter w(path);
+    w.write(TimeseriesRow{});
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TimeseriesWriter, UnwritableFolderThrows) {
+  EXPECT_THROW(TimeseriesWriter("/nonexistent-folder-rcmsim/timeseries.csv"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace rcmsim::run
