@@ -1,13 +1,14 @@
-# A generated helix: 8 mm straight entry, a 4 mm radial lead-in, then 2 turns of radius 4 mm
-# descending 4 mm per turn (~63 mm of path in total, 16 mm deep).
+# A generated helix: 15 mm straight entry, a 4 mm radial lead-in, then 2 turns of radius 4 mm
+# descending 4 mm per turn (~70 mm of path in total, 23 mm deep); corners rounded (3 mm).
 name: helix-dynamic              # file-name token, used in output names
 mode: dynamic                    # kinematic | dynamic
 duration: 60                     # s, upper bound; the run ends earlier at the path's end
 control:
   # gains for a 1 kHz dynamic loop (not the paper's dead-beat kinematic gains)
   period: 0.001                  # s, control period
-  lambda: 5                      # 1/s, alignment gain
+  lambda: 15                     # 1/s, alignment gain (the helix turns close to the pivot)
   approach_gain: 1.0             # 1/s, tip-to-incision gain in the approach phase
+  entry_alignment_gain: 1.0      # 1/s, approach: turn the tool about R onto the path entry
   beta: -5                       # 1/s, return-to-path gain (negative)
   v_tissue: 0.003                # m/s, speed along the path
   approach_tolerance: 1.0e-4     # m
@@ -24,7 +25,8 @@ trocar:
 path:
   frame: trocar                  # helix and circle paths are generated in the trocar frame
   type: helix
-  entry_depth: 0.008             # m, straight entry along -z before the helix
+  corner_radius: 0.003           # m, corners rounded with 3 mm arcs (a sharp corner jolts the arm)
+  entry_depth: 0.015             # m, straight entry along -z before the helix
   radius: 0.004                  # m, helix radius
   pitch: 0.004                   # m per turn, descent per turn
   turns: 2                       # number of turns

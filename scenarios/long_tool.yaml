@@ -8,6 +8,7 @@ control:
   period: 0.001                  # s, control period
   lambda: 5                      # 1/s, alignment gain
   approach_gain: 1.0             # 1/s, tip-to-incision gain in the approach phase
+  entry_alignment_gain: 1.0      # 1/s, approach: turn the tool about R onto the path entry
   beta: -5                       # 1/s, return-to-path gain (negative)
   v_tissue: 0.003                # m/s, speed along the path
   approach_tolerance: 1.0e-4     # m
@@ -26,6 +27,7 @@ trocar:
 path:
   frame: trocar
   type: polyline
+  corner_radius: 0.003           # m, corners rounded with 3 mm arcs (a sharp corner jolts the arm)
   points:                        # m, trocar frame: 30 mm straight, then down to 60 mm depth
     - [0.000, 0.000,  0.000]
     - [0.000, 0.000, -0.010]

@@ -40,6 +40,7 @@ ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path
   tool_.validate();
   config_.validate();
   if (!p_WR_.allFinite()) throw std::invalid_argument("controller: incision point p_WR is not finite");
+  entry_W_ = (path_.point(1) - path_.point(0)).normalized();
   mapping_.max_damping = config_.dls_max_damping;
   mapping_.sigma_threshold = config_.dls_sigma_threshold;
   mapping_.joint_limit_gain = config_.joint_limit_gain;
@@ -114,6 +115,10 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   }
   if (phase_ == Phase::Approach) {
     tau2 = ApproachTask::twist(TR_E, config_.approach_gain);
+    if (config_.entry_alignment_gain > 0.0) {
+      tau2 += ApproachTask::entryAlignmentTwist(a_E, R_EW * entry_W_, ER_E,
+                                                config_.entry_alignment_gain);
+    }
   } else if (phase_ == Phase::Insertion) {
     follower_.step(out.p_WT, config_.beta, config_.v_tissue, config_.path_end_tolerance,
                    config_.path_window_segments, config_.path_jump_distance, path_out_);

@@ -27,6 +27,7 @@ void nonNegative(const char* field, double value, const char* unit) {
 void ControllerConfig::validate() const {
   positive("lambda", lambda, "1/s");
   positive("approach_gain", approach_gain, "1/s");
+  nonNegative("entry_alignment_gain", entry_alignment_gain, "1/s");
   if (!std::isfinite(beta) || !(beta < 0.0)) fail("beta", beta, "< 0 1/s");
   positive("v_tissue", v_tissue, "m/s");
   positive("approach_tolerance", approach_tolerance, "m");

@@ -58,6 +58,7 @@ control::ControllerConfig controllerConfigFor(const scenario::Scenario& s) {
   control::ControllerConfig c;
   c.lambda = s.control.lambda;
   c.approach_gain = s.control.approach_gain;
+  c.entry_alignment_gain = s.control.entry_alignment_gain;
   c.beta = s.control.beta;
   c.v_tissue = s.control.v_tissue;
   c.approach_tolerance = s.control.approach_tolerance;

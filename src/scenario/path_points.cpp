@@ -1,5 +1,7 @@
 #include "rcmsim/scenario/path_points.hpp"
 
+#include "rcmsim/control/path_fillet.hpp"
+
 #include <cmath>
 
 #include "message_format.hpp"
@@ -103,7 +105,8 @@ std::vector<Eigen::Vector3d> pathPointsTrocar(const Scenario& s) {
                             formatNumber(s.tool.length) + " m");
     }
   }
-  return p_R;
+  // corners rounded last, so that errors above name the points as the user gave them
+  return control::filletCorners(p_R, s.path.corner_radius);
 }
 
 std::vector<Eigen::Vector3d> pathPointsWorld(const Scenario& s) {

@@ -90,6 +90,8 @@ void Scenario::validate() const {
   c.eulerStable("control.lambda", control.lambda, control.period);
   c.positive("control.approach_gain", control.approach_gain, "1/s");
   c.eulerStable("control.approach_gain", control.approach_gain, control.period);
+  c.nonNegative("control.entry_alignment_gain", control.entry_alignment_gain, "1/s");
+  c.eulerStable("control.entry_alignment_gain", control.entry_alignment_gain, control.period);
   c.negative("control.beta", control.beta, "1/s");
   c.eulerStable("control.beta", control.beta, control.period);
   c.positive("control.v_tissue", control.v_tissue, "m/s");
@@ -165,6 +167,7 @@ void Scenario::validate() const {
   }
 
   // path: generator parameters, then the geometry of the resulting polyline
+  c.nonNegative("path.corner_radius", path.corner_radius, "m");
   if (path.type == PathType::kHelix || path.type == PathType::kCircle) {
     c.positive("path.entry_depth", path.helix.entry_depth, "m");
     c.positive("path.radius", path.helix.radius, "m");

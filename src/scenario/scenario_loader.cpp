@@ -123,13 +123,16 @@ void ifPresent(const YAML::Node& map, const char* key, F&& read) {
 void readControl(const YamlContext& ctx, const YAML::Node& m, ControlConfig& c) {
   checkKeys(ctx, m, "control",
             {"period", "lambda", "approach_gain", "beta", "v_tissue", "approach_tolerance",
-             "nullspace", "damping", "joint_limit_gain"});
+             "entry_alignment_gain", "nullspace", "damping", "joint_limit_gain"});
   ifPresent(m, "period",
             [&](const YAML::Node& n) { c.period = readDouble(ctx, n, "control.period", "s"); });
   ifPresent(m, "lambda",
             [&](const YAML::Node& n) { c.lambda = readDouble(ctx, n, "control.lambda", "1/s"); });
   ifPresent(m, "approach_gain", [&](const YAML::Node& n) {
     c.approach_gain = readDouble(ctx, n, "control.approach_gain", "1/s");
+  });
+  ifPresent(m, "entry_alignment_gain", [&](const YAML::Node& n) {
+    c.entry_alignment_gain = readDouble(ctx, n, "control.entry_alignment_gain", "1/s");
   });
   ifPresent(m, "beta",
             [&](const YAML::Node& n) { c.beta = readDouble(ctx, n, "control.beta", "1/s"); });
@@ -242,11 +245,14 @@ void readExpect(const YamlContext& ctx, const YAML::Node& m, ExpectConfig& e) {
 void readPath(const YamlContext& ctx, const YAML::Node& m, const std::string& source,
               PathConfig& p) {
   checkKeys(ctx, m, "path",
-            {"frame", "type", "points", "file", "entry_depth", "radius", "pitch", "turns",
-             "points_per_turn"});
+            {"frame", "type", "corner_radius", "points", "file", "entry_depth", "radius", "pitch",
+             "turns", "points_per_turn"});
   ifPresent(m, "frame", [&](const YAML::Node& n) {
     p.frame = readEnum<PathFrame>(ctx, n, "path.frame",
                                   {{"trocar", PathFrame::kTrocar}, {"world", PathFrame::kWorld}});
+  });
+  ifPresent(m, "corner_radius", [&](const YAML::Node& n) {
+    p.corner_radius = readDouble(ctx, n, "path.corner_radius", "m");
   });
   ifPresent(m, "type", [&](const YAML::Node& n) {
     p.type = readEnum<PathType>(ctx, n, "path.type",
@@ -274,11 +280,11 @@ void readPath(const YamlContext& ctx, const YAML::Node& m, const std::string& so
   }
   for (const auto& kv : m) {
     const std::string name = kv.first.Scalar();
-    if (name == "frame" || name == "type") continue;
+    if (name == "frame" || name == "type" || name == "corner_radius") continue;
     bool ok = false;
     for (const std::string& u : used) ok = ok || u == name;
     if (!ok) {
-      std::string list = "frame, type";
+      std::string list = "frame, type, corner_radius";
       for (const std::string& u : used) list += ", " + u;
       ctx.fail("path." + name,
                std::string("is not a key of path.type '") + toString(p.type) +

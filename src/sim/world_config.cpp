@@ -59,6 +59,8 @@ void WorldConfig::validate() const {
     fail("trocar_clearance", trocar_clearance, "in [0, 0.01] m");
   }
   requireRange("trocar_mass", trocar_mass, 0.0, 10.0, "kg");
+  requireNonNegative("trocar_tilt_stiffness", trocar_tilt_stiffness, "N m/rad");
+  requireNonNegative("trocar_tilt_damping", trocar_tilt_damping, "N m s/rad");
   requireRange("trocar_ring_tube_radius", trocar_ring_tube_radius, 0.0, 0.02, "m");
   if (trocar_ring_segments < 8 || trocar_ring_segments > 32) {
     fail("trocar_ring_segments", trocar_ring_segments, "in [8, 32]");

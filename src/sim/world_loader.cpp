@@ -123,6 +123,8 @@ std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
       num(q_WR.w()) + " " + num(q_WR.x()) + " " + num(q_WR.y()) + " " + num(q_WR.z());
   v["tissue_plate_z"] = num(-(cfg.trocar_ring_tube_radius + 0.004));
   v["trocar_mass"] = num(cfg.trocar_mass);
+  v["trocar_tilt_stiffness"] = num(cfg.trocar_tilt_stiffness);
+  v["trocar_tilt_damping"] = num(cfg.trocar_tilt_damping);
   v["trocar_lateral_stiffness"] = num(cfg.trocar_stiffness);
   v["trocar_lateral_damping"] = num(cfg.trocar_damping);
   v["trocar_normal_stiffness"] = num(cfg.normalStiffness());

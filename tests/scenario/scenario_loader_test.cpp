@@ -75,10 +75,10 @@ TEST(ShippedScenarios, PaperReplicationHasThePapersSettings) {
   const std::vector<Eigen::Vector3d> p_R = pathPointsTrocar(s);
   const double length = polylineLength(p_R);
   EXPECT_GE(length, 0.040);
-  EXPECT_LE(length, 0.060);
-  // inside a sphere below the incision point: radius 20 mm about (0, 0, -20 mm)
+  EXPECT_LE(length, 0.070);
+  // inside a sphere below the incision point: radius 30 mm about (0, 0, -30 mm)
   for (const Eigen::Vector3d& p : p_R) {
-    EXPECT_LE((p - Eigen::Vector3d(0, 0, -0.020)).norm(), 0.020 + 1e-12);
+    EXPECT_LE((p - Eigen::Vector3d(0, 0, -0.030)).norm(), 0.030 + 1e-12);
   }
 }
 

@@ -50,7 +50,7 @@ TEST_F(WorldLoaderTest, DefaultWorldLoadsWithoutWarning) {
   MjModelPtr m = loadWorld(worldTemplatePath(), WorldConfig{}, &warning);
   ASSERT_TRUE(m);
   EXPECT_EQ(warning, "");
-  EXPECT_EQ(m->nq, 10);  // 7 arm hinges + 3 trocar slides
+  EXPECT_EQ(m->nq, 12);  // 7 arm hinges + 3 trocar slides + 2 cannula tilt hinges
   EXPECT_EQ(m->nu, 7);
   EXPECT_EQ(m->opt.integrator, mjINT_IMPLICIT);
   EXPECT_DOUBLE_EQ(m->opt.timestep, 0.001);

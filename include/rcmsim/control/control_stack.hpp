@@ -58,7 +58,9 @@ struct ControlStepResult {
 /// straight tool. Per step, with E the flange frame, T the tip, R the (nominal, fixed) incision
 /// point and a the tool axis in E:
 ///   tau  = tau1 + N tau2,   tau1 = -lambda L^+ e1   (AlignmentTask, first priority)
-///   tau2 = ApproachTask (Approach) | InsertionTask(v_t) (Insertion) | 0 (Done)
+///   tau2 = ApproachTask (Approach: tip to R, plus a rotation about R that turns the tool onto
+///          the path's first segment when entry_alignment_gain > 0) | InsertionTask(v_t)
+///          (Insertion) | 0 (Done)
 ///   v_t  = PathFollower (alpha K_s + beta d), rotated into E
 ///   qd   = JointMapping(J_E, tau, q)
 /// The phase switches Approach -> Insertion when |TR| < approach_tolerance, and Insertion ->
@@ -101,6 +103,7 @@ class ControlStack {
   ToolModel tool_;
   Path path_;
   Eigen::Vector3d p_WR_;
+  Eigen::Vector3d entry_W_;  // unit direction of the path's first segment
   ControllerConfig config_;
   JointMappingSettings mapping_;
   PathFollower follower_;

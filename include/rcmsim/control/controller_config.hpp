@@ -17,6 +17,8 @@ enum class NullSpaceMethod {
 struct ControllerConfig {
   double lambda{10.0};               ///< 1/s, alignment task gain (e1 decays as exp(-lambda t))
   double approach_gain{0.3};         ///< 1/s, tip-to-incision point tracking gain (approach)
+  double entry_alignment_gain{0.3};  ///< 1/s, approach: turn the tool about R onto the path's
+                                     ///< first segment (0: off, the paper's approach)
   double beta{-10.0};                ///< 1/s, path error gain, must be < 0 (v_t = alpha K_s + beta d)
   double v_tissue{0.003};            ///< m/s, tip speed along the path during insertion
   double approach_tolerance{1e-4};   ///< m, |TR| below which the approach ends

@@ -35,12 +35,15 @@ struct ControlConfig {
   double period{0.001};               // s, control period (> 0, <= 1)
   double lambda{10.0};                // 1/s, alignment gain (> 0, lambda*period <= 2)
   double approach_gain{0.3};          // 1/s, tip-to-incision gain, approach phase (> 0)
+  double entry_alignment_gain{0.3};   // 1/s, approach: turn the tool about R onto the path's
+                                      // first segment (>= 0; 0 = the paper's approach)
   double beta{-10.0};                 // 1/s, return-to-path gain (< 0, |beta|*period <= 2)
   double v_tissue{0.003};             // m/s, tip speed along the path (> 0)
   double approach_tolerance{1.0e-4};  // m, approach ends when |tip - incision| < this (> 0)
   NullspaceMethod nullspace{NullspaceMethod::kAnalytic};  // analytic | svd projector
-  double damping{1.0e-3};        // 1 (mixed units), DLS damping mu of J^T (J J^T + mu^2 I)^-1
-  double joint_limit_gain{1.0};  // 1/s, joint-limit avoidance (secondary task), >= 0
+  double damping{0.05};          // m (mixed units of J), largest DLS damping, reached at a
+                                 // singular J; none while sigma_min(J) > 0.05 (>= 0)
+  double joint_limit_gain{0.2};  // 1/s, joint-limit avoidance (self-motion), >= 0
 };
 
 /// `physics:` section (dynamic mode only).
@@ -118,6 +121,7 @@ struct HelixConfig {
 struct PathConfig {
   PathFrame frame{PathFrame::kTrocar};  // trocar | world
   PathType type{PathType::kPolyline};   // polyline | helix | circle | csv
+  double corner_radius{0.0};            // m, round every corner with an arc of this radius (>= 0)
   std::vector<Eigen::Vector3d> points;  // m, in `frame`: polyline points, or the rows of the CSV
   HelixConfig helix;                    // helix / circle parameters
   std::string file;                     // csv: as written (relative to the scenario's folder)

@@ -22,6 +22,8 @@ struct WorldConfig {
   std::optional<double> trocar_normal_damping{};  ///< N s/m, along the normal; unset: lateral value
   double trocar_clearance{0.0005};                ///< m, radial gap between tool shaft and ring
   double trocar_mass{0.1};                        ///< kg, moving mass of the trocar ring
+  double trocar_tilt_stiffness{0.002};         ///< N m/rad, spring of the cannula's tilt hinges
+  double trocar_tilt_damping{2e-4};            ///< N m s/rad, damper of the cannula's tilt hinges
   double trocar_ring_tube_radius{0.002};          ///< m, radius of each ring capsule
   int trocar_ring_segments{12};                   ///< number of capsules in the ring (8..32)
   double trocar_friction{0.1};                    ///< tool/ring sliding friction coefficient (>= 0)
