@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/sweep_plot.hpp"
 #include "rcmsim/run/exit_code.hpp"
 
 #ifndef RCMSIM_VERSION
@@ -28,9 +29,16 @@ Usage:
   rcmsim render SCENARIO.yaml --at SECONDS --out FRAME.png [--param KEY=VALUE]...
       Runs the scenario up to sim time SECONDS and renders that one frame.
   rcmsim sweep SCENARIO.yaml --param KEY=SPEC... --out DIR [--jobs N] [--shard I/N]
-      Runs a parameter grid; SPEC is START:STOP:N, START:STOP:Nlog or A,B,C.
+                             [--set KEY=VALUE]... [--quiet] [--no-plots]
+      Runs a parameter grid; SPEC is START:STOP:N, START:STOP:Nlog or A,B,C. Writes
+      DIR/sweep.csv; with exactly 2 axes (and no --shard) also DIR/heatmap_path_error_std_m.png
+      and DIR/heatmap_rcm_error_max_m.png (errors in um). Point i runs in shard (i mod N)+1.
   rcmsim sweep-merge --out FILE.csv SHARD.csv...
       Joins the CSVs of sweep shards into the file a single sweep would have written.
+  rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png [--x KEY --y KEY] [--log|--linear]
+                              [--width PX --height PX]
+      Draws one sweep.csv column as a heatmap over two swept keys (default: the two axes);
+      *_m columns in um, failed points grey, log colours when values span >= 100x.
   rcmsim info
       Prints a summary of the default simulated world.
   rcmsim --help | --version
@@ -78,7 +86,8 @@ int runCommandLine(int argc, char** argv) {
     if (cmd == "info") return infoCommand(args);
     if (cmd == "sweep") return sweepCommand(args);
     if (cmd == "sweep-merge") return sweepMergeCommand(args);
-    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, info; see --help)");
+    if (cmd == "sweep-plot") return sweepPlotCommand(args);
+    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, sweep-plot, info; see --help)");
     return run::toInt(run::ExitCode::kUsage);
   } catch (const std::exception& e) {
     printError(e.what());

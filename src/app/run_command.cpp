@@ -50,7 +50,7 @@ class LastSample : public run::StepObserver {
   void onStep(const run::StepSample& s) override {
     t_s = s.t_s;
     q = *s.q;
-    data = s.data;
+    plant = s.plant;
     phase = control::toString(s.control->phase);
     rcm = s.control->rcm_error_m;
     path = s.path_error_m;
@@ -58,7 +58,7 @@ class LastSample : public run::StepObserver {
   }
   double t_s{0.0};
   control::JointVector q{control::JointVector::Zero()};
-  mjData* data{nullptr};
+  sim::DynamicPlant* plant{nullptr};
   const char* phase{""};
   double rcm{0.0}, path{0.0};
   Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};
@@ -227,7 +227,7 @@ int renderCommand(const Args& raw) {
     opt.observer = &last;
     const run::RunMetrics m = runner.run(opt);
     PoseView view(runner.worldModel());
-    mjData* d = last.data ? last.data : view.pose(last.q, last.t_s);
+    mjData* d = last.plant ? last.plant->data() : view.pose(last.q, last.t_s);
     render::SceneDecor decor;
     decor.setReferencePath(scenario::pathPointsWorld(s));
     decor.setIncisionPoint(s.trocar.position);

@@ -8,6 +8,7 @@
 #include "rcmsim/app/commands.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/sweep_grid.hpp"
+#include "rcmsim/app/sweep_plot.hpp"
 #include "rcmsim/app/sweep_runner.hpp"
 #include "rcmsim/run/exit_code.hpp"
 
@@ -18,8 +19,8 @@ int sweepCommand(const Args& raw) {
   SweepOptions opt;
   std::vector<SweepAxis> axes;
   try {
-    a = ParsedArgs::parse(raw, {"--quiet"}, {"--out", "--jobs", "--shard", "--model-dir"},
-                          {"--param", "--set"});
+    a = ParsedArgs::parse(raw, {"--quiet", "--no-plots"},
+                          {"--out", "--jobs", "--shard", "--model-dir"}, {"--param", "--set"});
     if (a.positional.size() != 1) throw UsageError("sweep needs exactly one SCENARIO file");
     if (a.value("--out").empty()) throw UsageError("sweep needs --out DIR");
     opt.scenario_path = a.positional[0];
@@ -47,6 +48,18 @@ int sweepCommand(const Args& raw) {
     const SweepSummary s = runSweep(grid, opt);
     std::printf("sweep: %lld points (%lld failed) in %.2f s -> %s\n", s.points, s.failed,
                 s.wall_time_s, s.csv_path.c_str());
+    // a whole (unsharded) 2-axis sweep gets its heatmaps; a failed picture leaves the CSV valid
+    if (axes.size() == 2 && opt.shard_count == 1 && !a.has("--no-plots")) {
+      for (const auto& metric : defaultSweepHeatmapMetrics()) {
+        const std::string png = opt.out_dir + "/heatmap_" + metric + ".png";
+        try {
+          writeSweepHeatmap(s.csv_path, metric, png);
+          if (opt.progress) std::printf("sweep: heatmap -> %s\n", png.c_str());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "rcmsim: warning: %s not written: %s\n", png.c_str(), e.what());
+        }
+      }
+    }
     return 0;
   } catch (const std::exception& e) {
     printError(e.what());

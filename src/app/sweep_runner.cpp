@@ -25,7 +25,7 @@ namespace rcmsim::app {
 namespace {
 
 const char* kMetricColumns =
-    "status,reason,completed,end_reason,sim_time_s,control_steps,approach_duration_s,path_progress,"
+    "status,reason,completed,end_reason,reached_insertion,sim_time_s,control_steps,approach_duration_s,path_progress,"
     "rcm_error_max_m,rcm_error_rms_m,rcm_error_mean_m,rcm_error_std_m,"
     "path_error_max_m,path_error_rms_m,path_error_mean_m,path_error_std_m,"
     "trocar_force_max_n,trocar_force_rms_n,trocar_displacement_max_m";
@@ -103,12 +103,17 @@ std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions&
   }
   row += "," + std::to_string(status) + "," + csvField(reason);
   if (!ran) {
-    row += std::string(17, ',');  // the metric columns stay empty
+    row += std::string(18, ',');  // the metric columns stay empty
     return row;
   }
   row += std::string(",") + (m.completed ? "true" : "false") + "," + m.end_reason;
+  row += std::string(",") + (m.reached_insertion ? "true" : "false");
   row += "," + num(m.sim_time_s) + "," + std::to_string(m.control_steps);
   row += "," + num(m.approach_duration_s) + "," + num(m.path_progress);
+  if (!m.reached_insertion) {
+    row += std::string(11, ',');  // rcm (4), path (4) and trocar (3) columns
+    return row;  // no insertion: its statistics stay empty, not 0
+  }
   row += "," + num(m.rcm_error_m.max()) + "," + num(m.rcm_error_m.rms()) + "," + num(m.rcm_error_m.mean()) +
          "," + num(m.rcm_error_m.stddev());
   row += "," + num(m.path_error_m.max()) + "," + num(m.path_error_m.rms()) + "," +

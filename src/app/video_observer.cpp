@@ -18,13 +18,19 @@ mjData* PoseView::pose(const control::JointVector& q, double t_s) {
 VideoObserver::VideoObserver(sim::MjModelShared model, const render::VideoConfig& config,
                              const std::string& output_path,
                              const std::vector<Eigen::Vector3d>& path_W, const Eigen::Vector3d& p_WR)
-    : model_(model), recorder_(model.get(), config, output_path), view_(model) {
+    : model_(model), recorder_(model.get(), config, output_path), view_(model), fps_(config.fps) {
   recorder_.setReferencePath(path_W);
   recorder_.setIncisionPoint(p_WR);
 }
 
 void VideoObserver::onStep(const run::StepSample& s) {
-  mjData* d = s.data ? s.data : view_.pose(*s.q, s.t_s);
+  // frames are due at t0 + k / fps; between them nothing is rendered, so the poses are only
+  // brought up to date (or the display copy posed) when a frame is due
+  if (first_t_ < 0.0) first_t_ = s.t_s;
+  const double due = first_t_ + static_cast<double>(frames_due_) / fps_;
+  if (s.t_s + 1e-9 < due) return;
+  while (first_t_ + static_cast<double>(frames_due_) / fps_ <= s.t_s + 1e-9) ++frames_due_;
+  mjData* d = s.plant ? s.plant->data() : view_.pose(*s.q, s.t_s);
   render::OverlayState o;
   o.t_s = s.t_s;
   o.phase = control::toString(s.control->phase);

@@ -41,6 +41,8 @@ ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path
   config_.validate();
   if (!p_WR_.allFinite()) throw std::invalid_argument("controller: incision point p_WR is not finite");
   entry_W_ = (path_.point(1) - path_.point(0)).normalized();
+  mapping_.method = config_.null_space == NullSpaceMethod::Svd ? JointMappingMethod::Svd
+                                                                : JointMappingMethod::Ldlt;
   mapping_.max_damping = config_.dls_max_damping;
   mapping_.sigma_threshold = config_.dls_sigma_threshold;
   mapping_.joint_limit_gain = config_.joint_limit_gain;
@@ -80,9 +82,17 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   const Eigen::Vector3d a_W = X_WF.linear() * a_E;
   out.rcm_error_m = rcmError(p_WR_, out.p_WT, a_W);
   out.tip_to_incision_m = TR_E.norm();
-  PathProjection pr;
-  follower_.peek(out.p_WT, config_.path_window_segments, config_.path_jump_distance, pr);
-  out.path_error_m = pr.distance;
+  if (phase_ == Phase::Insertion) {
+    out.path_error_m = path_out_.projection.distance;  // last projection, until this step's
+  } else if (phase_ == Phase::Approach) {
+    // the tip is not on the path yet: its distance to the path's start, the incision point
+    out.path_error_m = out.tip_to_incision_m;
+  } else {
+    // outside the insertion the follower does not project; look without moving it
+    PathProjection pr;
+    follower_.peek(out.p_WT, config_.path_window_segments, config_.path_jump_distance, pr);
+    out.path_error_m = pr.distance;
+  }
 
   // guards on the alignment geometry
   const double dist_ER = ER_E.norm();

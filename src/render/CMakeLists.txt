@@ -9,7 +9,7 @@ find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
 rcmsim_library(NAME render
-  SOURCES camera_spec.cpp gl_context.cpp live_figure.cpp overlay_state.cpp plot_canvas.cpp
+  SOURCES camera_spec.cpp gl_context.cpp heatmap.cpp live_figure.cpp overlay_state.cpp plot_canvas.cpp
           plots.cpp png_writer.cpp scene_decor.cpp scene_renderer.cpp snapshot.cpp
           video_config.cpp video_encoder.cpp video_recorder.cpp
   PUBLIC_LIBS mujoco::mujoco Eigen3::Eigen

@@ -140,7 +140,6 @@ RunMetrics Runner::run(const RunOptions& opt) {
   const double t_end = opt.max_sim_time ? std::min(*opt.max_sim_time, s.duration) : s.duration;
   // the last step index whose time is <= t_end (a tiny slack absorbs rounding of t_end/period)
   const long long last_step = static_cast<long long>(std::floor(t_end / period + 1e-9));
-  const control::Path& path = stack_->path();
   ProgressLine progress(opt.progress);
 
   control::ControlStepResult res;
@@ -167,7 +166,9 @@ RunMetrics Runner::run(const RunOptions& opt) {
       m.approach_final_tip_to_incision_m = res.tip_to_incision_m;
     }
 
-    const double path_err = in_insertion ? path.distanceTo(res.p_WT) : kNaN;
+    // the follower's windowed projection: never below the global distance to the polyline, and
+    // equal to it unless the path comes back near itself (docs/outputs.md)
+    const double path_err = in_insertion ? res.path_error_m : kNaN;
     const double force = dynamic ? dynamic_->trocarContactForce() : kNaN;
     const double disp = dynamic ? dynamic_->trocarDisplacement() : kNaN;
     if (in_insertion) {
@@ -204,7 +205,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
       sample.path_error_m = path_err;
       sample.trocar_force_n = force;
       sample.trocar_displacement_m = disp;
-      sample.data = dynamic ? dynamic_->data() : nullptr;
+      sample.plant = dynamic_.get();
       opt.observer->onStep(sample);
     }
     progress.update(t, t_end, control::toString(res.phase), res.rcm_error_m, path_err);

@@ -91,8 +91,10 @@ StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
     }
     mj_step2(m, d);
   }
-  // poses of the integrated state (mj_step2 leaves them at the pre-integration state)
-  mj_kinematics(m, d);
+  // mj_step2 leaves the poses at the pre-integration state; they are refreshed on demand
+  // (ensurePoses), as the next mj_step1 recomputes them anyway: most control steps read only
+  // qpos and the contacts, so this saves one mj_kinematics per step
+  poses_stale_ = true;
   if (!stateFinite()) return StepStatus::kNonFinite;
   if (firstWarningIndex(d) >= 0) return StepStatus::kWarning;
   return StepStatus::kOk;
@@ -111,6 +113,7 @@ control::JointVector DynamicPlant::qd() const {
 }
 
 Eigen::Isometry3d DynamicPlant::X_WF() const {
+  ensurePoses();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = siteRotation(data_.get(), layout_.flange_site);
   X.translation() = siteTranslation(data_.get(), layout_.flange_site);
@@ -118,10 +121,12 @@ Eigen::Isometry3d DynamicPlant::X_WF() const {
 }
 
 Eigen::Vector3d DynamicPlant::p_WT() const {
+  ensurePoses();
   return siteTranslation(data_.get(), layout_.tool_tip_site);
 }
 
 Eigen::Vector3d DynamicPlant::toolAxisWorld() const {
+  ensurePoses();
   return siteRotation(data_.get(), layout_.flange_site).col(2);
 }
 
@@ -135,7 +140,14 @@ Eigen::Vector3d DynamicPlant::trocarDisplacementWorld() const {
   return q_WR.normalized() * p_R;
 }
 
+void DynamicPlant::ensurePoses() const {
+  if (!poses_stale_) return;
+  mj_kinematics(model_.get(), data_.get());
+  poses_stale_ = false;
+}
+
 Eigen::Vector3d DynamicPlant::p_WTrocar() const {
+  ensurePoses();
   return siteTranslation(data_.get(), layout_.trocar_site);
 }
 

@@ -5,6 +5,9 @@ foreach(t cli_bad_input cli_run cli_sweep)
   add_dependencies(${t}_test rcmsim)
 endforeach()
 rcmsim_test(sweep_grid_test sweep_grid_test.cpp LIBS rcmsim::app)
+rcmsim_test(sweep_plot_test sweep_plot_test.cpp LIBS rcmsim::app)
+target_compile_definitions(sweep_plot_test PRIVATE RCMSIM_BINARY="$<TARGET_FILE:rcmsim>")
+add_dependencies(sweep_plot_test rcmsim)
 
 # every shipped scenario is a regression test: it must meet its own `expect` thresholds
 # (exit 0) within a shortened run that still goes well into the insertion

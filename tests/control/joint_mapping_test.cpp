@@ -35,6 +35,37 @@ class JointMappingTest : public ::testing::Test {
   const Eigen::Vector3d ER{0, 0, 0.17};
 };
 
+TEST_F(JointMappingTest, LdltAndSvdMethodsComputeTheSameLawIncludingNearSingularities) {
+  // the Ldlt method skips the eigenvalues when its lower bound on sigma_min is above the
+  // threshold; the Svd method always uses the exact sigma_min: both must agree everywhere
+  auto rng = test::seededRng(611);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  JointMappingSettings ldlt, svd;
+  svd.method = JointMappingMethod::Svd;
+  int damped = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    JointVector qr;
+    for (int i = 0; i < kArmDof; ++i) {
+      qr[i] = arm.joints[i].q_min + unit(rng) * (arm.joints[i].q_max - arm.joints[i].q_min);
+    }
+    if (trial % 4 == 0) qr[3] = -0.07, qr[5] = 0.0;  // near the elbow / wrist singularities
+    KinematicsData k;
+    ArmJacobian Jr;
+    forwardKinematics(arm, qr, k);
+    flangeJacobianFlange(arm, k, Jr);
+    Twist tau;
+    tau << 0.01 * test::randomVector(rng), 0.05 * test::randomVector(rng);
+    JointVector qd_l, qd_s;
+    const JointMappingResult rl = JointMapping::map(arm, Jr, tau, qr, ldlt, qd_l);
+    const JointMappingResult rs = JointMapping::map(arm, Jr, tau, qr, svd, qd_s);
+    EXPECT_NEAR(rl.damping, rs.damping, 1e-9) << "trial " << trial;
+    EXPECT_LT((qd_l - qd_s).norm(), 1e-8 * (1.0 + qd_s.norm())) << "trial " << trial;
+    EXPECT_LE(rl.sigma_min, rs.sigma_min + 1e-9) << "the Ldlt sigma_min is exact or a lower bound";
+    damped += rs.damping > 0.0;
+  }
+  EXPECT_GT(damped, 10) << "the sample must exercise the damped branch";
+}
+
 TEST_F(JointMappingTest, JointVelocitiesRealiseTheTwistWhenNoLimitBinds) {
   auto rng = test::seededRng(601);
   JointMappingSettings s;

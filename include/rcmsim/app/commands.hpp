@@ -21,6 +21,8 @@ int infoCommand(const Args& args);
 int sweepCommand(const Args& args);
 /// `rcmsim sweep-merge --out FILE SHARD.csv...`: joins shard CSVs.
 int sweepMergeCommand(const Args& args);
+/// `rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png`: a heatmap of two swept keys.
+int sweepPlotCommand(const Args& args);
 
 /// Prints "rcmsim: error: <message>" on stderr (one line).
 void printError(const std::string& message);

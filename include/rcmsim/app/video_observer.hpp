@@ -45,6 +45,9 @@ class VideoObserver : public run::StepObserver {
   sim::MjModelShared model_;
   render::VideoRecorder recorder_;
   PoseView view_;
+  double fps_{30.0};
+  double first_t_{-1.0};
+  long frames_due_{0};
 };
 
 /// The video settings a scenario's `output:` section asks for.

@@ -45,7 +45,7 @@ struct ControlStepResult {
   ControlStatus status{ControlStatus::Ok};      ///< see ControlStatus
   double e1_norm{0.0};                          ///< 1, |a x u|
   double rcm_error_m{0.0};                      ///< m, distance from p_WR to the tool axis line
-  double path_error_m{0.0};                     ///< m, |d| from the windowed search
+  double path_error_m{0.0};                     ///< m, |d| of the windowed projection (approach: |TR|)
   double path_progress{0.0};                    ///< 1, in [0, 1], never decreasing
   double tip_to_incision_m{0.0};                ///< m, |TR|
   double velocity_scale{1.0};                   ///< 1, uniform joint-velocity scale applied

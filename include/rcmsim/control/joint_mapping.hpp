@@ -6,7 +6,14 @@
 namespace rcmsim::control {
 
 /// Settings of JointMapping (see ControllerConfig for the defaults used by ControlStack).
+/// How the damped pseudo-inverse and the self-motion projector are computed.
+enum class JointMappingMethod {
+  Ldlt,  ///< J^T (J J^T + mu^2 I)^-1 by an LDLT of the 6x6 J J^T (the fast default)
+  Svd,   ///< JacobiSVD of J: damped inverse sigma / (sigma^2 + mu^2); reference for benchmarks
+};
+
 struct JointMappingSettings {
+  JointMappingMethod method{JointMappingMethod::Ldlt};  ///< see JointMappingMethod
   double max_damping{0.05};      ///< m, DLS damping mu0 when J is singular
   double sigma_threshold{0.05};  ///< m, smallest singular value of J below which damping starts
   double joint_limit_gain{0.2};  ///< 1/s, self-motion gain towards the joints' mid-range
@@ -14,7 +21,8 @@ struct JointMappingSettings {
 
 /// Diagnostics of one mapping.
 struct JointMappingResult {
-  double sigma_min{0.0};  ///< smallest singular value of J_E (mixed units)
+  double sigma_min{0.0};  ///< smallest singular value of J_E (mixed units) when below the
+                          ///< damping threshold; otherwise a lower bound of it (>= threshold)
   double damping{0.0};    ///< mu used (0 when far from singular)
   double scale{1.0};      ///< uniform velocity scale in (0, 1]; < 1 when a limit bound
   bool finite{true};      ///< false when J or the twist was not finite (qd set to zero)
@@ -30,6 +38,11 @@ struct JointMappingResult {
 /// becomes s * 0 = 0, and the tip just slows down along the same direction; clipping joints
 /// one by one would change the twist's direction and make the shaft slide sideways. Damping
 /// (mu > 0) trades exactness for bounded joint speeds near singularities. No allocation.
+/// sigma_min is needed only when it may be below sigma_thr: the Ldlt method first bounds it from
+/// below, sigma_min^2 >= 1 / tr((J J^T)^-1) (the trace sums 1/lambda_i >= 1/lambda_min), from the
+/// LDLT it needs anyway; the bound is tight when sigma_min is well below the other singular
+/// values, i.e. near a singularity. Only when the bound is below sigma_thr^2 does it compute the
+/// eigenvalues of J J^T exactly.
 class JointMapping {
  public:
   /// Fills qd (rad/s) from the flange Jacobian J_E, the twist tau_E, the joint positions q (rad)

@@ -22,7 +22,9 @@ struct StepSample {
   double path_error_m{0.0};                         ///< m, tip to polyline (NaN in approach)
   double trocar_force_n{0.0};                       ///< N (NaN in kinematic mode)
   double trocar_displacement_m{0.0};                ///< m (NaN in kinematic mode)
-  mjData* data{nullptr};                            ///< the dynamic plant's data, else nullptr
+  /// The dynamic plant (nullptr in kinematic mode). Its data() brings the poses up to date, which
+  /// costs one mj_kinematics: observers call it only when they need poses (e.g. for a frame).
+  sim::DynamicPlant* plant{nullptr};
 };
 
 /// Receives every control step of a run (video recorder, plot collector, ...). Observers must

@@ -89,16 +89,27 @@ class DynamicPlant {
 
   /// Returns the shared model.
   const mjModel* model() const { return model_.get(); }
-  /// Returns the plant's mjData (for rendering or tests; writing to it bypasses the plant).
-  mjData* data() { return data_.get(); }
+  /// Returns the plant's mjData with its poses (xpos, site_xpos, ...) brought up to the
+  /// integrated state, for rendering or tests; writing to it bypasses the plant.
+  mjData* data() {
+    ensurePoses();
+    return data_.get();
+  }
   /// Returns the plant's mjData, read-only.
-  const mjData* data() const { return data_.get(); }
+  const mjData* data() const {
+    ensurePoses();
+    return data_.get();
+  }
   /// Returns the resolved element indices.
   const WorldLayout& layout() const { return layout_; }
 
  private:
+  /// Runs mj_kinematics when the poses lag the integrated state (after step()).
+  void ensurePoses() const;
+
   MjModelShared model_;
   MjDataPtr data_;
+  mutable bool poses_stale_{false};
   WorldLayout layout_;
   double control_period_{0.0};
   int substeps_{1};
