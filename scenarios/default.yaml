@@ -7,7 +7,7 @@ control:
   # gains chosen for a 1 kHz dynamic loop (actuator bandwidth), NOT the paper's dead-beat
   # kinematic gains (lambda*period = 1 at 0.1 s): do not copy them between the two modes
   period: 0.001                  # s, control period
-  lambda: 5                      # 1/s, alignment (RCM) gain
+  lambda: 20                     # 1/s, alignment (RCM) gain, for the 1 kHz dynamic loop
   approach_gain: 1.0             # 1/s, tip-to-incision gain in the approach phase
   entry_alignment_gain: 1.0      # 1/s, approach: turn the tool about R onto the path entry
   beta: -5                       # 1/s, return-to-path gain (negative)

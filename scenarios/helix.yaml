@@ -6,7 +6,7 @@ duration: 60                     # s, upper bound; the run ends earlier at the p
 control:
   # gains for a 1 kHz dynamic loop (not the paper's dead-beat kinematic gains)
   period: 0.001                  # s, control period
-  lambda: 15                     # 1/s, alignment gain (the helix turns close to the pivot)
+  lambda: 20                     # 1/s, alignment (RCM) gain, for the 1 kHz dynamic loop
   approach_gain: 1.0             # 1/s, tip-to-incision gain in the approach phase
   entry_alignment_gain: 1.0      # 1/s, approach: turn the tool about R onto the path entry
   beta: -5                       # 1/s, return-to-path gain (negative)
