@@ -6,7 +6,7 @@
 
 #include "message_format.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
-#include "rcmsim/scenario/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 namespace rcmsim::scenario {
 namespace {
@@ -51,7 +51,7 @@ std::vector<Eigen::Vector3d> pathPointsTrocar(const Scenario& s) {
   if (!s.trocar.normal.allFinite() || !(s.trocar.normal.norm() > 1e-9)) {
     fail("trocar.normal", formatVector(s.trocar.normal) + " must be a finite non-zero vector");
   }
-  const Eigen::Isometry3d X_WR = trocarFrameWorld(s.trocar.position, s.trocar.normal);
+  const Eigen::Isometry3d X_WR = control::trocarFrameWorld(s.trocar.position, s.trocar.normal);
 
   // the points in the trocar frame
   std::vector<Eigen::Vector3d> p_R;
@@ -111,7 +111,7 @@ std::vector<Eigen::Vector3d> pathPointsTrocar(const Scenario& s) {
 
 std::vector<Eigen::Vector3d> pathPointsWorld(const Scenario& s) {
   std::vector<Eigen::Vector3d> p_W = pathPointsTrocar(s);
-  const Eigen::Isometry3d X_WR = trocarFrameWorld(s.trocar.position, s.trocar.normal);
+  const Eigen::Isometry3d X_WR = control::trocarFrameWorld(s.trocar.position, s.trocar.normal);
   for (Eigen::Vector3d& p : p_W) p = X_WR * p;
   return p_W;
 }

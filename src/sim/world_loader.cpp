@@ -10,7 +10,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "rcmsim/sim/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 namespace rcmsim::sim {
 namespace {
@@ -107,7 +107,7 @@ std::string ringGeoms(const WorldConfig& cfg) {
 }
 
 std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
-  const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+  const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
   const Eigen::Quaterniond q_WR(X_WR.linear());
   const Eigen::Vector3d p_W = cfg.incision_W;
   std::map<std::string, std::string> v;

@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "rcmsim/sim/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 namespace rcmsim::sim {
 namespace {
@@ -87,7 +87,7 @@ std::string describeWorld(const mjModel* m, const WorldConfig& cfg) {
   for (int c = 0; c < m->ncam; ++c) os << " " << name(m, mjOBJ_CAMERA, c);
   os << "\n";
 
-  const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+  const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
   os << "tool: length " << cfg.tool_length << " m, radius " << cfg.tool_radius
      << " m, axis = flange +z\n";
   os << "trocar: incision [" << cfg.incision_W.transpose() << "] m, normal ["

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "rcmsim/scenario/scenario_error.hpp"
-#include "rcmsim/scenario/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 namespace rcmsim::scenario {
 namespace {

@@ -1,5 +1,4 @@
 # tests for rcmsim_sim (MuJoCo world, loader, plant); each binary is fast (< a few s)
-rcmsim_test(trocar_frame_test trocar_frame_test.cpp LIBS rcmsim::sim)
 rcmsim_test(world_config_test world_config_test.cpp LIBS rcmsim::sim)
 rcmsim_test(world_loader_test world_loader_test.cpp LIBS rcmsim::sim)
 rcmsim_test(warnings_test warnings_test.cpp LIBS rcmsim::sim)

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "mujoco_fixture.hpp"
-#include "rcmsim/sim/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 #include "rcmsim/sim/world_loader.hpp"
 
 namespace rcmsim::sim {
@@ -126,7 +126,7 @@ TEST_F(DynamicPlantTest, TrocarMountObeysHookesLaw) {
     cfg.trocar_damping = 10.0;
     cfg.trocar_normal_stiffness = 2.0 * k;
     DynamicPlant p(loadShared(cfg), 0.001);
-    const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+    const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
     for (int axis : {0, 1, 2}) {
       p.reset();
       const double F = 1.5;  // N
@@ -158,7 +158,7 @@ TEST_F(DynamicPlantTest, ToolPushesTheRingAndContactForceBalancesTheMount) {
 
   JointVector cmd = JointVector::Zero();
   cmd[0] = 0.02;  // rad/s: the tool at the trocar moves sideways at about 1 cm/s
-  const Eigen::Isometry3d X_WR = trocarFrameInWorld(cfg.incision_W, cfg.tissue_normal_W);
+  const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
   const Eigen::Matrix3d R_RW = X_WR.linear().transpose();
   double worst_rel = 0.0;
   int checked = 0;

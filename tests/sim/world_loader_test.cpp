@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "mujoco_fixture.hpp"
-#include "rcmsim/sim/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 namespace rcmsim::sim {
 namespace {
@@ -97,7 +97,7 @@ TEST_F(WorldLoaderTest, TiltedNormalLongToolLoadsWithoutWarningAndPlacesSites) {
     ASSERT_GE(id, 0) << s;
     EXPECT_LT((siteP(d.get(), id) - cfg.incision_W).norm(), 1e-12) << s;
     EXPECT_LT((siteR(d.get(), id).col(2) - n_W).norm(), 1e-12) << s;
-    EXPECT_LT((siteR(d.get(), id) - trocarFrameInWorld(cfg.incision_W, n_W).linear()).norm(), 1e-12)
+    EXPECT_LT((siteR(d.get(), id) - control::trocarFrameWorld(cfg.incision_W, n_W).linear()).norm(), 1e-12)
         << s;
   }
   // the tool tip is tool_length along the flange +z

@@ -28,7 +28,7 @@ std::vector<Eigen::Vector3d> helixPointsTrocar(const HelixConfig& helix, bool de
 std::vector<Eigen::Vector3d> pathPointsTrocar(const Scenario& scenario);
 
 /// The same checked polyline in the world frame (m): p_W = X_WR * p_R with X_WR from
-/// trocarFrameWorld(trocar.position, trocar.normal).
+/// control::trocarFrameWorld(trocar.position, trocar.normal).
 std::vector<Eigen::Vector3d> pathPointsWorld(const Scenario& scenario);
 
 }  // namespace rcmsim::scenario

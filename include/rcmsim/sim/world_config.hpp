@@ -9,7 +9,7 @@
 namespace rcmsim::sim {
 
 /// Physical parameters of the simulated world that a scenario may change. Frames: W is the
-/// world (z up, arm base at the origin); R the trocar frame of trocarFrameInWorld().
+/// world (z up, arm base at the origin); R the trocar frame of control::trocarFrameWorld().
 struct WorldConfig {
   double timestep{0.001};                          ///< s, physics time step (> 0, <= 0.01)
   double tool_length{0.20};                        ///< m, flange origin to tool tip along flange +z

@@ -1,9 +1,10 @@
-// The trocar frame R: origin at the incision point, +z along the outward tissue normal.
+// The trocar frame R: origin at the incision point, +z along the outward tissue normal. One
+// definition for the whole project: the world model (sim) and the scenario paths both use it.
 #pragma once
 
 #include <Eigen/Geometry>
 
-namespace rcmsim::scenario {
+namespace rcmsim::control {
 
 /// Below this norm (of the world x-axis projected onto the tissue plane) the x-axis is taken as
 /// parallel to the normal and the world y-axis is projected instead.
@@ -16,4 +17,4 @@ constexpr double kTrocarFrameParallelTolerance = 1e-6;
 /// Precondition: normal_W is finite and non-zero (throws std::invalid_argument otherwise).
 Eigen::Isometry3d trocarFrameWorld(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& normal_W);
 
-}  // namespace rcmsim::scenario
+}  // namespace rcmsim::control

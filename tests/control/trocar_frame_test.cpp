@@ -1,11 +1,11 @@
-#include "rcmsim/scenario/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 #include <gtest/gtest.h>
 
 #include <iostream>
 #include <random>
 
-namespace rcmsim::scenario {
+namespace rcmsim::control {
 namespace {
 
 constexpr double kTol = 1e-12;
@@ -65,4 +65,4 @@ TEST(ScenarioTrocarFrame, ZeroOrNonFiniteNormalThrows) {
 }
 
 }  // namespace
-}  // namespace rcmsim::scenario
+}  // namespace rcmsim::control

@@ -1,8 +1,8 @@
-#include "rcmsim/scenario/trocar_frame.hpp"
+#include "rcmsim/control/trocar_frame.hpp"
 
 #include <stdexcept>
 
-namespace rcmsim::scenario {
+namespace rcmsim::control {
 
 Eigen::Isometry3d trocarFrameWorld(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& normal_W) {
   const double n = normal_W.norm();
@@ -27,4 +27,4 @@ Eigen::Isometry3d trocarFrameWorld(const Eigen::Vector3d& p_WR, const Eigen::Vec
   return X_WR;
 }
 
-}  // namespace rcmsim::scenario
+}  // namespace rcmsim::control
