@@ -1,10 +1,9 @@
 # rcmsim_render: OSMesa off-screen frames, overlays, ffmpeg video, PNG plots
 
-# plain library paths (not a pkg-config imported target), so that the exported static
-# rcmsim::render links in a consumer project without extra find modules
+# OSMesa is loaded at run time (dlopen in gl_context.cpp), so only its header is needed here;
+# lodepng is linked by path, so that the exported static rcmsim::render links in a consumer
+# project without extra find modules
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-find_library(OSMESA_LIBRARY OSMesa REQUIRED)
-set(RCMSIM_OSMESA_LIB ${OSMESA_LIBRARY})
 find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
@@ -13,5 +12,5 @@ rcmsim_library(NAME render
           plots.cpp png_writer.cpp scene_decor.cpp scene_renderer.cpp snapshot.cpp
           video_config.cpp video_encoder.cpp video_recorder.cpp
   PUBLIC_LIBS mujoco::mujoco Eigen3::Eigen
-  PRIVATE_LIBS ${RCMSIM_OSMESA_LIB} ${LODEPNG_LIBRARY} Threads::Threads)
+  PRIVATE_LIBS ${LODEPNG_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(rcmsim_render PRIVATE ${LODEPNG_INCLUDE_DIR})

@@ -1,6 +1,10 @@
 #include "rcmsim/render/gl_context.hpp"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
+
+#include <mutex>
+#include <string>
 
 #include "rcmsim/render/render_error.hpp"
 
@@ -9,6 +13,46 @@ namespace rcmsim::render {
 namespace {
 // MuJoCo draws into its own framebuffer object; the default buffer only has to exist
 constexpr int kDefaultBufferSize = 64;  // px
+
+// OSMesa is loaded on first use, not linked: it pulls in LLVM (about 30 MB resident), which a
+// headless run without video must not pay for. MuJoCo itself finds GL through
+// OSMesaGetProcAddress in the library loaded here (RTLD_GLOBAL).
+struct OsMesaApi {
+  OSMesaContext (*createContextExt)(GLenum, GLint, GLint, GLint, OSMesaContext){nullptr};
+  GLboolean (*makeCurrent)(OSMesaContext, void*, GLenum, GLsizei, GLsizei){nullptr};
+  void (*destroyContext)(OSMesaContext){nullptr};
+  OSMesaContext (*getCurrentContext)(){nullptr};
+  std::string error;
+};
+
+template <typename F>
+void bind(void* lib, const char* name, F& fn, std::string& error) {
+  fn = reinterpret_cast<F>(dlsym(lib, name));
+  if (!fn && error.empty()) error = std::string("libOSMesa has no symbol ") + name;
+}
+
+const OsMesaApi& osmesa() {
+  static OsMesaApi api;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    void* lib = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      lib = dlopen(name, RTLD_NOW | RTLD_GLOBAL);
+      if (lib) break;
+    }
+    if (!lib) {
+      api.error = "cannot load libOSMesa.so.8 (install the Debian package libosmesa6)";
+      return;
+    }
+    bind(lib, "OSMesaCreateContextExt", api.createContextExt, api.error);
+    bind(lib, "OSMesaMakeCurrent", api.makeCurrent, api.error);
+    bind(lib, "OSMesaDestroyContext", api.destroyContext, api.error);
+    bind(lib, "OSMesaGetCurrentContext", api.getCurrentContext, api.error);
+  });
+  if (!api.error.empty()) throw RenderError(api.error);
+  return api;
+}
+
 }  // namespace
 
 struct GlContext::Impl {
@@ -17,28 +61,30 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
-  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  impl_->ctx = osmesa().createContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (impl_->ctx == nullptr) throw RenderError("OSMesaCreateContextExt failed (no OSMesa?)");
   impl_->buffer.assign(4 * kDefaultBufferSize * kDefaultBufferSize, 0);
   try {
     makeCurrent();
   } catch (...) {
-    OSMesaDestroyContext(impl_->ctx);
+    osmesa().destroyContext(impl_->ctx);
     throw;
   }
 }
 
 GlContext::~GlContext() {
   if (impl_ && impl_->ctx) {
-    if (OSMesaGetCurrentContext() == impl_->ctx) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(impl_->ctx);
+    const OsMesaApi& api = osmesa();
+    if (api.getCurrentContext() == impl_->ctx) api.makeCurrent(nullptr, nullptr, 0, 0, 0);
+    api.destroyContext(impl_->ctx);
   }
 }
 
 void GlContext::makeCurrent() {
   // re-binding the current context with the same buffer is a no-op
-  if (OSMesaGetCurrentContext() == impl_->ctx) return;
-  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, kDefaultBufferSize,
+  const OsMesaApi& api = osmesa();
+  if (api.getCurrentContext() == impl_->ctx) return;
+  if (!api.makeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, kDefaultBufferSize,
                          kDefaultBufferSize)) {
     throw RenderError("OSMesaMakeCurrent failed");
   }

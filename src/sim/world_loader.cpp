@@ -135,8 +135,8 @@ std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
   v["initial_qpos"] = q;
   // cameras: an overview of arm and trocar, and a close-up of the incision from the side
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d overview_pos(1.55, -1.25, 1.05);
-  const Eigen::Vector3d overview_target(0.3, 0.0, 0.3);
+  const Eigen::Vector3d overview_pos(1.05, -0.85, 0.75);
+  const Eigen::Vector3d overview_target(0.33, 0.0, 0.33);
   v["overview_camera_pos"] = vec(overview_pos);
   v["overview_camera_xyaxes"] = lookAtXyAxes(overview_pos, overview_target, up);
   const Eigen::Vector3d inc_pos = X_WR * Eigen::Vector3d(0.12, -0.2, 0.12);
