@@ -14,6 +14,9 @@
 #include "rcmsim/render/scene_decor.hpp"
 #include "rcmsim/render/scene_renderer.hpp"
 #include "rcmsim/render/video_recorder.hpp"
+#include "rcmsim/scenario/path_points.hpp"
+#include "rcmsim/scenario/scenario_loader.hpp"
+#include "rcmsim/sim/world_loader.hpp"
 
 namespace {
 
@@ -44,8 +47,24 @@ const char* kBenchXml = R"(
   </worldbody>
 </mujoco>)";
 
+// the benchmark scene: arg 0 the inline arm scene above, arg 1 the real world of the runner
+// (models/world.xml.in at the default WorldConfig, posed at its initial keyframe, with the
+// default scenario's reference path)
 struct Scene {
-  Scene() {
+  explicit Scene(bool real_world = false) {
+    if (real_world) {
+      world = rcmsim::sim::loadWorld(RCMSIM_MODEL_DIR "/world.xml.in", rcmsim::sim::WorldConfig{});
+      m = world.get();
+      d = mj_makeData(m);
+      if (m->nkey > 0) mj_resetDataKeyframe(m, d, 0);
+      mj_forward(m, d);
+      const rcmsim::scenario::Scenario sc =
+          rcmsim::scenario::loadScenario(RCMSIM_SCENARIO_DIR "/default.yaml");
+      path_W = rcmsim::scenario::pathPointsWorld(sc);
+      p_WR = sc.trocar.position;
+      for (int i = 0; i < 7; ++i) q0[i] = d->qpos[i];
+      return;
+    }
     auto vfs = std::make_unique<mjVFS>();
     mj_defaultVFS(vfs.get());
     const std::size_t n = std::strlen(kBenchXml);
@@ -63,24 +82,47 @@ struct Scene {
   }
   ~Scene() {
     mj_deleteData(d);
-    mj_deleteModel(m);
+    if (!world) mj_deleteModel(m);
   }
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // moves the arm a little (rad) and updates the poses the renderer reads
+  void pose(double t) {
+    if (world) {
+      d->qpos[0] = q0[0] + 0.05 * std::sin(t);
+      d->qpos[1] = q0[1] + 0.03 * std::sin(0.7 * t);
+      mj_kinematics(m, d);
+      mj_camlight(m, d);
+    } else {
+      d->qpos[0] = 0.5 * std::sin(t);
+      d->qpos[1] = 0.3 * std::sin(0.7 * t);
+      mj_kinematics(m, d);
+    }
+  }
+
+  rcmsim::sim::MjModelPtr world;
   mjModel* m{nullptr};
   mjData* d{nullptr};
   std::vector<Eigen::Vector3d> path_W;
+  Eigen::Vector3d p_WR{0.55, 0, 0.25};  // m, incision point in W
+  double q0[7]{};                      // rad, initial arm joints (real world)
 };
 
-// render + read back + decor + text + live plot, no encoding; arg 0: shadows
+// render + read back + decor + text + live plot, no encoding; args: shadows, real world,
+// side by side, multisamples (-1: the model's, 4 for both scenes)
 void BM_RenderFrame(benchmark::State& state) {
-  Scene s;
+  Scene s(state.range(1) != 0);
   rcmsim::render::RendererOptions opt;
   opt.shadows = state.range(0) != 0;
+  opt.multisamples = static_cast<int>(state.range(3));
   rcmsim::render::SceneRenderer renderer(s.m, 640, 480, opt);
   rcmsim::render::FrameLayout layout;
+  layout.side_by_side = state.range(2) != 0;
   renderer.setLayout(layout);
   rcmsim::render::SceneDecor decor;
   decor.setReferencePath(s.path_W);
-  decor.setIncisionPoint(Eigen::Vector3d(0.55, 0, 0.25));
+  decor.setIncisionPoint(s.p_WR);
   rcmsim::render::LiveErrorFigure figure;
   rcmsim::render::OverlayState overlay;
   overlay.phase = "insertion";
@@ -100,37 +142,43 @@ void BM_RenderFrame(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderFrame)
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"shadows", "world", "sbs", "msaa"})
+    ->Args({0, 0, 0, -1})
+    ->Args({1, 0, 0, -1})
+    ->Args({0, 1, 0, -1})
+    ->Args({0, 1, 1, -1})
+    ->Args({0, 1, 0, 0})
+    ->Args({0, 1, 1, 0})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->MinTime(2.0);
 
-// the whole video path at 640x480, 30 fps of sim time: one frame per iteration
+// the whole video path at 640x480, 30 fps of sim time: one frame per iteration; args: side by
+// side, real world, multisamples (-1: the model's, 4 for both scenes; 0: VideoConfig default)
 void BM_VideoPipeline(benchmark::State& state) {
-  Scene s;
+  Scene s(state.range(1) != 0);
   rcmsim::render::VideoConfig config;
   config.side_by_side = state.range(0) != 0;
+  config.multisamples = static_cast<int>(state.range(2));
   const std::string path = "/tmp/rcmsim_render_bench.mp4";
   long frames = 0;
   double blocked = 0.0;
   {
     rcmsim::render::VideoRecorder rec(s.m, config, path);
     rec.setReferencePath(s.path_W);
-    rec.setIncisionPoint(Eigen::Vector3d(0.55, 0, 0.25));
+    rec.setIncisionPoint(s.p_WR);
     rcmsim::render::OverlayState overlay;
     overlay.phase = "insertion";
     double t = 0.0;
     for (auto _ : state) {
       // 33 control steps of 1 ms = one frame at 30 frames/s
       for (int i = 0; i < 34; ++i) {
-        s.d->qpos[0] = 0.5 * std::sin(t);
-        s.d->qpos[1] = 0.3 * std::sin(0.7 * t);
-        mj_kinematics(s.m, s.d);
+        s.pose(t);
         overlay.t_s = t;
         overlay.rcm_error_m = 1e-6 * (1 + std::sin(t));
         overlay.path_error_m = 2e-5 * (1 + std::cos(t));
-        overlay.p_WT = Eigen::Vector3d(0.55 + 0.01 * std::cos(t), 0.01 * std::sin(t), 0.25);
+        overlay.p_WT = s.p_WR + Eigen::Vector3d(0.01 * std::cos(t), 0.01 * std::sin(t), 0.0);
         rec.update(t, s.d, overlay);
         t += 1e-3;
       }
@@ -144,9 +192,15 @@ void BM_VideoPipeline(benchmark::State& state) {
   state.counters["blocked_s"] = blocked;
 }
 BENCHMARK(BM_VideoPipeline)
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"sbs", "world", "msaa"})
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 1, -1})
+    ->Args({1, 1, -1})
+    ->Args({0, 1, 0})
+    ->Args({1, 1, 0})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Iterations(300);
 

@@ -14,6 +14,7 @@ namespace rcmsim::render {
 namespace {
 
 constexpr int kMaxFrameSize = 8192;  // px, per side
+constexpr int kMaxSamples = 16;      // off-screen multisamples
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -64,17 +65,27 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height,
         << "] px per side";
     throw RenderError(msg.str());
   }
+  if (options.multisamples < -1 || options.multisamples > kMaxSamples) {
+    std::ostringstream msg;
+    msg << "render multisamples: " << options.multisamples << " must be -1 (model) or in [0, "
+        << kMaxSamples << "]";
+    throw RenderError(msg.str());
+  }
   impl_ = std::make_unique<Impl>();
   Impl& s = *impl_;
   s.m = m;
 
-  // the off-screen buffer size comes from the model; enlarge it in a private copy if needed
+  // the off-screen buffer (size, multisampling) comes from the model; a private copy changes it
+  // when the frame does not fit or other multisampling is asked for
   const mjModel* gl_model = m;
-  if (m->vis.global.offwidth < width || m->vis.global.offheight < height) {
+  const int samples = options.multisamples < 0 ? m->vis.quality.offsamples : options.multisamples;
+  if (m->vis.global.offwidth < width || m->vis.global.offheight < height ||
+      samples != m->vis.quality.offsamples) {
     s.gl_model.reset(mj_copyModel(nullptr, m));
     if (!s.gl_model) throw RenderError("SceneRenderer: mj_copyModel failed");
     s.gl_model->vis.global.offwidth = std::max(width, m->vis.global.offwidth);
     s.gl_model->vis.global.offheight = std::max(height, m->vis.global.offheight);
+    s.gl_model->vis.quality.offsamples = samples;
     gl_model = s.gl_model.get();
   }
 

@@ -61,6 +61,10 @@ void VideoConfig::validate() const {
                       "' (expected ultrafast, superfast, veryfast, faster, fast, medium, slow, "
                       "slower, veryslow)");
   }
+  if (multisamples < -1 || multisamples > 16) {
+    msg << "video.multisamples: " << multisamples << " must be -1 (model) or in [0, 16]";
+    throw RenderError(msg.str());
+  }
   if (ring_frames < 2 || ring_frames > 64) {
     msg << "video.ring_frames: " << ring_frames << " must be in [2, 64]";
     throw RenderError(msg.str());

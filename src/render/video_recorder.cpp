@@ -23,6 +23,7 @@ const VideoConfig& checked(const mjModel* m, const VideoConfig& config) {
 RendererOptions rendererOptions(const VideoConfig& c) {
   RendererOptions o;
   o.shadows = c.shadows;
+  o.multisamples = c.multisamples;
   return o;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <vector>
 
@@ -188,6 +189,38 @@ TEST_F(SceneRendererTest, BadSizesAreRejected) {
   EXPECT_THROW(SceneRenderer(m_.get(), 0, kH), RenderError);
   EXPECT_THROW(SceneRenderer(m_.get(), kW, -2), RenderError);
   EXPECT_THROW(SceneRenderer(nullptr, kW, kH), RenderError);
+}
+
+TEST_F(SceneRendererTest, MultisamplesOptionSwitchesAntiAliasingAndIsChecked) {
+  // anti-aliased edges blend object and background colours: many more distinct colours
+  const auto distinctColours = [&](int samples) {
+    RendererOptions opt;
+    opt.multisamples = samples;
+    SceneRenderer renderer(m_.get(), kW, kH, opt);
+    FrameLayout layout;
+    layout.main = CameraSpec::named("overview");
+    layout.overlay_text = false;
+    layout.live_plot = false;
+    renderer.setLayout(layout);
+    std::vector<unsigned char> rgb(3 * kW * kH);
+    renderer.renderFrame(d_.get(), &decor_, nullptr, nullptr, rgb.data());
+    std::vector<int> colours;
+    for (std::size_t p = 0; p + 2 < rgb.size(); p += 3) {
+      colours.push_back((rgb[p] << 16) | (rgb[p + 1] << 8) | rgb[p + 2]);
+    }
+    std::sort(colours.begin(), colours.end());
+    return std::unique(colours.begin(), colours.end()) - colours.begin();
+  };
+  ASSERT_EQ(m_->vis.quality.offsamples, 4);  // MuJoCo's default, the test model keeps it
+  const long plain = distinctColours(0);
+  const long smooth = distinctColours(4);
+  EXPECT_GT(smooth, plain + plain / 5) << "distinct colours: 4 samples " << smooth << ", none "
+                                       << plain;
+  RendererOptions bad;
+  bad.multisamples = 17;
+  EXPECT_THROW(SceneRenderer(m_.get(), kW, kH, bad), RenderError);
+  bad.multisamples = -2;
+  EXPECT_THROW(SceneRenderer(m_.get(), kW, kH, bad), RenderError);
 }
 
 }  // namespace

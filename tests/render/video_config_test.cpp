@@ -60,6 +60,11 @@ TEST(VideoConfigTest, OtherBadValuesAreRejected) {
   c = defaults;
   c.ring_frames = 1;
   EXPECT_EQ(errorOf([&] { c.validate(); }), "video.ring_frames: 1 must be in [2, 64]");
+  c = defaults;
+  c.multisamples = 17;
+  EXPECT_EQ(errorOf([&] { c.validate(); }), "video.multisamples: 17 must be -1 (model) or in [0, 16]");
+  c.multisamples = -2;
+  EXPECT_EQ(errorOf([&] { c.validate(); }), "video.multisamples: -2 must be -1 (model) or in [0, 16]");
 }
 
 TEST(VideoConfigTest, FfmpegIsFoundInPathAndMissingProgramsAreReported) {

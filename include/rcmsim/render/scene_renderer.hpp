@@ -18,6 +18,9 @@ struct RendererOptions {
   bool shadows{false};      ///< render light shadows (about 2.5x slower with llvmpipe)
   bool reflections{false};  ///< render reflective floors
   int extra_geoms{0};       ///< scene geoms reserved beyond model geoms + SceneDecor::kMaxGeoms
+  /// off-screen multisampling (anti-aliasing) samples per pixel; -1 keeps the model's
+  /// <visual><quality offsamples>. With llvmpipe 4 samples cost about 2.5x the CPU of 0.
+  int multisamples{-1};
 };
 
 /// What one frame shows: a main view, optionally split with a second view side by side.
@@ -36,9 +39,10 @@ struct FrameLayout {
 /// mjr_* renderer, reading them back as packed RGB bytes, bottom row first (OpenGL order).
 ///
 /// Preconditions: the model outlives the renderer; every call comes from one thread.
-/// When the model's <visual><global offwidth/offheight> is smaller than the requested size, a
-/// private copy of the model with a large enough off-screen buffer is used for the GL context
-/// (the caller's model and data are still used for the scene). Rendering never changes the
+/// When the model's <visual><global offwidth/offheight> is smaller than the requested size, or
+/// options.multisamples differs from the model's offsamples, a private copy of the model with
+/// that off-screen buffer is used for the GL context (the caller's model and data are still used
+/// for the scene). Rendering never changes the
 /// physics: mjv_updateScene reads mjData and only uses its scratch stack, which is restored.
 class SceneRenderer {
  public:

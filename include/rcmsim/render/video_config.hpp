@@ -23,6 +23,7 @@ struct VideoConfig {
   bool side_by_side{false};                                  ///< split frame into two views
   CameraSpec closeup_camera{CameraSpec::named("incision")};  ///< right view when side_by_side
   bool shadows{false};                                       ///< light shadows (slower)
+  int multisamples{0};  ///< anti-aliasing samples/px, [0, 16]; -1 = model's offsamples (slower)
   bool overlay_text{true};                                   ///< time, phase, errors as text
   bool live_plot{true};                                      ///< corner plot of the errors
   bool draw_path{true};                                      ///< reference path polyline
