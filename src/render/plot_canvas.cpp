@@ -25,7 +25,7 @@ PlotCanvas::PlotCanvas(int width, int height) : width_(width), height_(height) {
   mj_deleteFileVFS(vfs.get(), name);
   if (model_ == nullptr) throw RenderError(std::string("plot canvas: ") + error);
   mjr_defaultContext(&con_);
-  mjr_makeContext(model_, &con_, height >= 700 ? mjFONTSCALE_150 : mjFONTSCALE_100);
+  mjr_makeContext(model_, &con_, height >= 700 ? mjFONTSCALE_200 : mjFONTSCALE_150);
   context_made_ = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) {

@@ -15,7 +15,7 @@ namespace {
 
 constexpr float kRcmRgb[3] = {0.85f, 0.10f, 0.10f};   // red
 constexpr float kPathRgb[3] = {0.10f, 0.25f, 0.90f};  // blue
-constexpr float kSwitchRgb[3] = {0.0f, 0.0f, 0.0f};   // black
+constexpr float kSwitchRgb[3] = {0.45f, 0.45f, 0.45f};  // grey (its legend text stays legible)
 constexpr float kRefRgb[3] = {0.10f, 0.35f, 1.00f};   // blue: reference path
 constexpr float kTipRgb[3] = {0.0f, 0.0f, 0.0f};      // black: actual tip
 
@@ -174,13 +174,13 @@ void writeErrorPlot(const std::string& png_path, const std::vector<double>& t_s,
   };
   std::vector<float> rcm(n);
   std::vector<float> path(n);
-  std::vector<float> rcm_lin(n);
-  std::vector<float> path_lin(n);
+  std::vector<float> rcm_log(n);
+  std::vector<float> path_log(n);
   for (std::size_t i = 0; i < n; ++i) {
     rcm[i] = scale(rcm_error_m[i], options.log_y);
     path[i] = scale(path_error_m[i], options.log_y);
-    rcm_lin[i] = scale(rcm_error_m[i], false);
-    path_lin[i] = scale(path_error_m[i], false);
+    rcm_log[i] = scale(rcm_error_m[i], true);
+    path_log[i] = scale(path_error_m[i], true);
   }
 
   detail::PlotCanvas canvas(options.width, options.height);
@@ -196,13 +196,15 @@ void writeErrorPlot(const std::string& png_path, const std::vector<double>& t_s,
     errorPanel(canvas, mjrRect{0, 0, options.width, options.height}, "whole run: " + unit, t_s, rcm,
                path, 0, n, t_switch_s, options.log_y);
   } else {
-    // (a) whole run with the switch marked, (b) insertion phase only, linear um
+    // (a) whole run with the switch marked, (b) insertion phase only, on a log axis: its errors
+    // span micrometres, and its first step (the tip up to the approach tolerance from the
+    // path's start) would flatten a linear axis
     const int half = options.width / 2;
     errorPanel(canvas, mjrRect{0, 0, half, options.height}, "(a) whole run: " + unit, t_s, rcm,
                path, 0, n, t_switch_s, options.log_y);
     errorPanel(canvas, mjrRect{half, 0, options.width - half, options.height},
-               "(b) insertion phase: error [um]", t_s, rcm_lin, path_lin, first_insertion, n,
-               std::numeric_limits<double>::quiet_NaN(), false);
+               "(b) insertion phase: log10(error / um)", t_s, rcm_log, path_log, first_insertion, n,
+               std::numeric_limits<double>::quiet_NaN(), true);
   }
   canvas.savePng(png_path);
 }

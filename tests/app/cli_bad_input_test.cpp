@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,16 @@ TEST(CliBadInput, OddFrameSizeIsRejectedBeforeTheRun) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(CliBadInput, UnknownCameraIsRejectedBeforeTheRun) {
+  ScratchDir tmp("bad_camera");
+  const std::string out = tmp / "out";
+  const CommandResult r = rcmsim(
+      "run '" + kScenarios + "paper_replication.yaml' --video --param output.camera=sideways --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("output.camera"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(CliBadInput, MissingFfmpegIsRejectedBeforeTheRun) {
   ScratchDir tmp("bad_ffmpeg");
   const std::string out = tmp / "out";
@@ -96,6 +107,33 @@ TEST(CliBadInput, MissingFfmpegIsRejectedBeforeTheRun) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("ffmpeg"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliBadInput, MalformedUrdfOrMjcfGivesOneLineNamingTheFile) {
+  ScratchDir tmp("bad_models");
+  const std::string models = tmp / "models";
+  std::filesystem::create_directories(models);
+  for (const char* f : {"arm.urdf", "world.xml.in"}) {
+    std::filesystem::copy_file(std::string(RCMSIM_MODEL_DIR) + "/" + f, models + "/" + f);
+  }
+  const std::string run = "run '" + kScenarios + "default.yaml' --quiet --model-dir '" + models + "' --out '" + (tmp / "out") + "'";
+  {
+    std::ofstream(models + "/arm.urdf") << "<robot name='x'><link name='a'>";  // truncated XML
+    const CommandResult r = rcmsim(run, tmp);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("arm.urdf"), std::string::npos) << r.err;
+  }
+  std::filesystem::copy_file(std::string(RCMSIM_MODEL_DIR) + "/arm.urdf", models + "/arm.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream(models + "/world.xml.in") << "<mujoco><worldbody><geom type='nope'/></worldbody></mujoco>";
+    const CommandResult r = rcmsim(run, tmp);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("world.xml.in"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
 TEST(CliUsage, UnknownCommandAndOptionExitOne) {
