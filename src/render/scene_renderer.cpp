@@ -165,11 +165,12 @@ void SceneRenderer::renderFrame(mjData* d, const SceneDecor* decor, const Overla
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, left, s.labels, s.values, &s.con);
   }
 
-  // live plot in the bottom-right corner of the main view
+  // live plot in the top-right corner of the main view: the shipped cameras show the tool and
+  // the tissue plate in the lower half
   if (figure && s.layout.live_plot) {
     const int fw = std::max(left.width * 2 / 5, 1);
     const int fh = std::max(left.height * 2 / 5, 1);
-    figure->draw(mjrRect{left.left + left.width - fw, 0, fw, fh}, &s.con);
+    figure->draw(mjrRect{left.left + left.width - fw, left.height - fh, fw, fh}, &s.con);
   }
 
   mjr_readPixels(rgb_out, nullptr, full, &s.con);
