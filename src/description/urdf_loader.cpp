@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
 #include <vector>
@@ -28,8 +29,10 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
 
 control::ArmModel loadArmModelFromUrdfString(const std::string& xml, const std::string& source,
                                              const std::string& tip_link) {
-  // urdfdom reports through console_bridge; we report through one exception instead
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  // urdfdom reports through console_bridge; we report through one exception instead (set once:
+  // the log level is process-wide and sweeps load models from several threads)
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
   urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
   if (!urdf_model) fail(source, "not a valid URDF document (XML or URDF structure error)");
 
