@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "plot_canvas.hpp"
 #include "rcmsim/render/gl_context.hpp"
 #include "rcmsim/render/png_writer.hpp"
 #include "rcmsim/render/render_error.hpp"
@@ -46,84 +47,8 @@ std::vector<std::size_t> tickIndices(std::size_t n, std::size_t stride) {
   return ticks;
 }
 
-// an off-screen canvas (empty MuJoCo model sized to the image) with rectangle and text drawing
-class Canvas {
- public:
-  Canvas(int width, int height, int font_scale) : width_(width), height_(height) {
-    const std::string xml = "<mujoco><visual><global offwidth=\"" + std::to_string(width) +
-                            "\" offheight=\"" + std::to_string(height) +
-                            "\"/></visual><worldbody/></mujoco>";
-    auto vfs = std::make_unique<mjVFS>();
-    mj_defaultVFS(vfs.get());
-    const char* name = "rcmsim_heatmap_canvas.xml";
-    if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-      throw RenderError("heatmap: VFS file creation failed");
-    }
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
-    char error[500] = "";
-    model_ = mj_loadXML(name, vfs.get(), error, sizeof(error));
-    mj_deleteFileVFS(vfs.get(), name);
-    if (model_ == nullptr) throw RenderError(std::string("heatmap: ") + error);
-    mjr_defaultContext(&con_);
-    mjr_makeContext(model_, &con_, font_scale);
-    context_made_ = true;
-    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-    if (con_.currentBuffer != mjFB_OFFSCREEN) {
-      throw RenderError("heatmap: off-screen framebuffer not available");
-    }
-  }
-  ~Canvas() {
-    try {
-      gl_.makeCurrent();
-    } catch (...) {
-    }
-    if (context_made_) mjr_freeContext(&con_);
-    if (model_) mj_deleteModel(model_);
-  }
-  Canvas(const Canvas&) = delete;
-  Canvas& operator=(const Canvas&) = delete;
-
-  int charHeight(bool big) const { return big ? con_.charHeightBig : con_.charHeight; }
-  int textWidth(const std::string& s, bool big) const {
-    int w = 0;
-    for (unsigned char c : s) {
-      if (c < 127) w += big ? con_.charWidthBig[c] : con_.charWidth[c];
-    }
-    return w;
-  }
-  // a filled rectangle; x, y are the bottom-left corner in px (GL convention, y up)
-  void rect(int x, int y, int w, int h, const float rgb[3]) {
-    if (w <= 0 || h <= 0) return;
-    gl_.makeCurrent();
-    mjr_rectangle(mjrRect{x, y, w, h}, rgb[0], rgb[1], rgb[2], 1.0f);
-  }
-  // text with its box anchored at (x, y): align -1 left, 0 centre, +1 right edge at x; the
-  // box's vertical centre is at y
-  void text(const std::string& s, int x, int y, int align, bool big, const float rgb[3],
-            const float bg[3]) {
-    if (s.empty()) return;
-    gl_.makeCurrent();
-    const int w = textWidth(s, big) + 2;
-    const int h = charHeight(big) + 2;
-    const int left = align < 0 ? x : (align == 0 ? x - w / 2 : x - w);
-    mjr_label(mjrRect{left, y - h / 2, w, h}, big ? mjFONT_BIG : mjFONT_NORMAL, s.c_str(), bg[0],
-              bg[1], bg[2], 1.0f, rgb[0], rgb[1], rgb[2], &con_);
-  }
-  void savePng(const std::string& png_path) {
-    gl_.makeCurrent();
-    std::vector<unsigned char> rgb(static_cast<std::size_t>(width_) * height_ * 3);
-    mjr_readPixels(rgb.data(), nullptr, mjrRect{0, 0, width_, height_}, &con_);
-    writePngRgb(png_path, rgb.data(), width_, height_, true);
-  }
-
- private:
-  GlContext gl_;
-  int width_;
-  int height_;
-  mjModel* model_{nullptr};
-  mjrContext con_{};
-  bool context_made_{false};
-};
+// the shared off-screen canvas: rectangles, text and PNG output
+using Canvas = detail::PlotCanvas;
 
 void checkInput(const HeatmapData& d, const HeatmapOptions& o) {
   std::ostringstream msg;

@@ -7,7 +7,7 @@
 
 namespace rcmsim::render::detail {
 
-PlotCanvas::PlotCanvas(int width, int height) : width_(width), height_(height) {
+PlotCanvas::PlotCanvas(int width, int height, int font_scale) : width_(width), height_(height) {
   // an empty model whose only job is to size the off-screen buffer
   const std::string xml = "<mujoco><visual><global offwidth=\"" + std::to_string(width) +
                           "\" offheight=\"" + std::to_string(height) +
@@ -25,7 +25,8 @@ PlotCanvas::PlotCanvas(int width, int height) : width_(width), height_(height) {
   mj_deleteFileVFS(vfs.get(), name);
   if (model_ == nullptr) throw RenderError(std::string("plot canvas: ") + error);
   mjr_defaultContext(&con_);
-  mjr_makeContext(model_, &con_, height >= 700 ? mjFONTSCALE_200 : mjFONTSCALE_150);
+  if (font_scale < 0) font_scale = height >= 700 ? mjFONTSCALE_200 : mjFONTSCALE_150;
+  mjr_makeContext(model_, &con_, font_scale);
   context_made_ = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) {
@@ -88,6 +89,31 @@ std::unique_ptr<mjvFigure> makePrintFigure() {
   f.legendrgba[3] = 0.9f;
   std::strncpy(f.minwidth, "0000.0", sizeof(f.minwidth) - 1);
   return fig;
+}
+
+int PlotCanvas::textWidth(const std::string& s, bool big) const {
+  int w = 0;
+  for (unsigned char c : s) {
+    if (c < 127) w += big ? con_.charWidthBig[c] : con_.charWidth[c];
+  }
+  return w;
+}
+
+void PlotCanvas::rect(int x, int y, int w, int h, const float rgb[3]) {
+  if (w <= 0 || h <= 0) return;
+  gl_.makeCurrent();
+  mjr_rectangle(mjrRect{x, y, w, h}, rgb[0], rgb[1], rgb[2], 1.0f);
+}
+
+void PlotCanvas::text(const std::string& s, int x, int y, int align, bool big, const float rgb[3],
+                      const float bg[3]) {
+  if (s.empty()) return;
+  gl_.makeCurrent();
+  const int w = textWidth(s, big) + 2;
+  const int h = charHeight(big) + 2;
+  const int left = align < 0 ? x : (align == 0 ? x - w / 2 : x - w);
+  mjr_label(mjrRect{left, y - h / 2, w, h}, big ? mjFONT_BIG : mjFONT_NORMAL, s.c_str(), bg[0],
+            bg[1], bg[2], 1.0f, rgb[0], rgb[1], rgb[2], &con_);
 }
 
 }  // namespace rcmsim::render::detail

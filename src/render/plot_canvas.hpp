@@ -14,8 +14,9 @@ namespace rcmsim::render::detail {
 /// A white width x height off-screen canvas backed by an empty MuJoCo model's mjrContext.
 class PlotCanvas {
  public:
-  /// Creates the GL context for a canvas of width x height pixels.
-  PlotCanvas(int width, int height);
+  /// Creates the GL context for a canvas of width x height pixels, with MuJoCo font scale
+  /// `font_scale` (an mjtFontScale value; -1: 200 from 700 px high, else 150).
+  PlotCanvas(int width, int height, int font_scale = -1);
   ~PlotCanvas();
   PlotCanvas(const PlotCanvas&) = delete;
   PlotCanvas& operator=(const PlotCanvas&) = delete;
@@ -28,6 +29,16 @@ class PlotCanvas {
   void figure(const mjrRect& rect, mjvFigure* fig);
   /// Writes the canvas to a PNG file.
   void savePng(const std::string& png_path);
+  /// Height of a text line in px (normal or big font).
+  int charHeight(bool big) const { return big ? con_.charHeightBig : con_.charHeight; }
+  /// Width of a text in px (normal or big font).
+  int textWidth(const std::string& s, bool big) const;
+  /// Fills a rectangle; (x, y) is its bottom-left corner in px (GL convention, y up).
+  void rect(int x, int y, int w, int h, const float rgb[3]);
+  /// Draws text in a box anchored at (x, y): align -1 left edge, 0 centre, +1 right edge at x;
+  /// the box's vertical centre is at y.
+  void text(const std::string& s, int x, int y, int align, bool big, const float rgb[3],
+            const float bg[3]);
 
  private:
   GlContext gl_;
