@@ -1,6 +1,7 @@
 // Whole runs through the command line: outputs, determinism, exit statuses, video invariance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -61,7 +62,8 @@ TEST(CliRun, SameScenarioTwiceIsBitIdentical) {
 TEST(CliRun, VideoDoesNotChangeTheSimulation) {
   ScratchDir tmp("run_video");
   const std::string a = tmp / "plain", b = tmp / "video";
-  const std::string args = "run '" + kScenarios + "default.yaml' --quiet --no-plots --max-time 8 --param output.width=320 --param output.height=240 --out ";
+  // side by side: the overview (left half) and the incision close-up (right half)
+  const std::string args = "run '" + kScenarios + "default.yaml' --quiet --no-plots --max-time 8 --param output.width=640 --param output.height=240 --param output.side_by_side=true --out ";
   const CommandResult ra = rcmsim(args + "'" + a + "'", tmp);
   const CommandResult rb = rcmsim(args + "'" + b + "' --video", tmp);
   ASSERT_EQ(ra.status, rb.status) << ra.err << rb.err;
@@ -76,13 +78,39 @@ TEST(CliRun, VideoDoesNotChangeTheSimulation) {
   ASSERT_EQ(probe.status, 0) << probe.err;
   EXPECT_NE(probe.out.find("codec_name=h264"), std::string::npos) << probe.out;
   EXPECT_NE(probe.out.find("pix_fmt=yuv420p"), std::string::npos);
-  EXPECT_NE(probe.out.find("width=320"), std::string::npos);
+  EXPECT_NE(probe.out.find("width=640"), std::string::npos);
   EXPECT_NE(probe.out.find("height=240"), std::string::npos);
   const auto p = probe.out.find("nb_read_frames=");
   ASSERT_NE(p, std::string::npos);
   const long frames = std::strtol(probe.out.c_str() + p + 15, nullptr, 10);
   const double sim_time = jsonNumber(readFile(b + "/metrics.json"), "sim_time_s");
   EXPECT_NEAR(static_cast<double>(frames), sim_time * 30.0, 1.0 + 1e-9) << "frames " << frames;
+
+  // a decoded frame near the end (insertion) is not blank and shows what it should: the arm's
+  // light grey, the magenta tool-tip trace, and the green reference path (pale under the
+  // translucent tissue plate, seen in the close-up)
+  const std::string raw = tmp / "frame.rgb";
+  ASSERT_EQ(runShell("ffmpeg -v error -y -ss 7.9 -i '" + b + "/video.mp4' -frames:v 1 -f rawvideo -pix_fmt rgb24 '" + raw + "'", tmp).status, 0);
+  const std::string px = readFile(raw);
+  ASSERT_EQ(px.size(), 640u * 240u * 3u);
+  double sum = 0, sum2 = 0;
+  long grey = 0, magenta = 0, green = 0;
+  for (std::size_t p = 0; p + 2 < px.size(); p += 3) {
+    const int r = static_cast<unsigned char>(px[p]), g = static_cast<unsigned char>(px[p + 1]),
+              bl = static_cast<unsigned char>(px[p + 2]);
+    const int lo = std::min({r, g, bl}), hi = std::max({r, g, bl});
+    if (lo >= 165 && hi - lo <= 18) ++grey;
+    if (r >= 150 && bl >= 120 && g <= r - 80) ++magenta;
+    if (g >= r + 25 && g >= bl + 40) ++green;
+    const double y = (r + g + bl) / 3.0;
+    sum += y;
+    sum2 += y * y;
+  }
+  const double n = 640.0 * 240.0, variance = sum2 / n - (sum / n) * (sum / n);
+  EXPECT_GT(variance, 200.0);
+  EXPECT_GT(grey, 640 * 240 / 60) << "arm grey pixels";
+  EXPECT_GT(magenta, 50) << "tool-tip trace pixels";
+  EXPECT_GT(green, 10) << "reference path pixels";
 }
 
 TEST(CliRun, ExpectFailureExitsFour) {
