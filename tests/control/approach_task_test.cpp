@@ -42,15 +42,11 @@ TEST(ApproachTask, EntryAlignmentPivotsAboutRAndTurnsTheAxisTowardsTheEntry) {
   }
 }
 
-TEST(ApproachTask, ClosedLoopApproachEndsAlongThePathEntry) {
-  // a path entering 20 deg away from the tool's natural approach direction
+// runs the approach of a kinematic (joint-mode, 1 ms) loop to its end and returns the angle
+// (rad) between the tool axis and `entry` when the insertion begins
+double approachEndAngle(const ControllerConfig& cfg, const Eigen::Vector3d& entry, Phase& phase) {
   const ArmModel arm = test::loadArm();
   const Eigen::Vector3d p_WR = test::defaultIncision();
-  const Eigen::Vector3d entry = Eigen::Vector3d(std::sin(0.35), 0.0, -std::cos(0.35));
-  ControllerConfig cfg;
-  cfg.lambda = 5.0;
-  cfg.approach_gain = 1.0;
-  cfg.entry_alignment_gain = 1.0;
   ControlStack stack(arm, test::defaultTool(), Path({p_WR, p_WR + 0.02 * entry}), p_WR, cfg);
   KinematicPlant plant(arm, PlantMode::Joint);
   plant.reset(test::defaultQ());
@@ -63,22 +59,27 @@ TEST(ApproachTask, ClosedLoopApproachEndsAlongThePathEntry) {
     angle = std::acos(std::clamp(toolAxisWorld(kin, test::defaultTool()).dot(entry), -1.0, 1.0));
     plant.step(res.qd_cmd, res.twist_E, 0.001);
   }
-  ASSERT_EQ(res.phase, Phase::Insertion);
-  EXPECT_LT(angle, 2e-3) << "tool axis vs path entry at the end of the approach (rad)";
+  phase = res.phase;
+  return angle;
+}
+
+TEST(ApproachTask, ClosedLoopApproachEndsAlongThePathEntry) {
+  // a path entering 20 deg away from the tool's natural approach direction
+  const Eigen::Vector3d entry = Eigen::Vector3d(std::sin(0.35), 0.0, -std::cos(0.35));
+  ControllerConfig cfg;
+  cfg.lambda = 5.0;
+  cfg.approach_gain = 1.0;
+  cfg.entry_alignment_gain = 1.0;
+  Phase phase = Phase::Approach;
+  const double aligned = approachEndAngle(cfg, entry, phase);
+  ASSERT_EQ(phase, Phase::Insertion);
+  EXPECT_LT(aligned, 2e-3) << "tool axis vs path entry at the end of the approach (rad)";
 
   // without the entry alignment the same approach ends far from the entry direction
   cfg.entry_alignment_gain = 0.0;
-  ControlStack plain(arm, test::defaultTool(), Path({p_WR, p_WR + 0.02 * entry}), p_WR, cfg);
-  plant.reset(test::defaultQ());
-  res = ControlStepResult{};
-  for (int k = 0; k < 20000 && res.phase == Phase::Approach; ++k) {
-    plain.step(plant.q(), res);
-    KinematicsData kin;
-    forwardKinematics(arm, plant.q(), kin);
-    angle = std::acos(std::clamp(toolAxisWorld(kin, test::defaultTool()).dot(entry), -1.0, 1.0));
-    plant.step(res.qd_cmd, res.twist_E, 0.001);
-  }
-  EXPECT_GT(angle, 0.1);
+  const double plain = approachEndAngle(cfg, entry, phase);
+  ASSERT_EQ(phase, Phase::Insertion);
+  EXPECT_GT(plain, 0.1);
 }
 
 }  // namespace
