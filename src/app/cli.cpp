@@ -5,6 +5,7 @@
 #include <exception>
 #include <string>
 
+#include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
 #include "rcmsim/app/sweep_plot.hpp"
 #include "rcmsim/run/exit_code.hpp"
@@ -56,6 +57,12 @@ Units are SI throughout (m, rad, s, N). Documentation: README.md and docs/ in th
 
 void printError(const std::string& message) {
   std::fprintf(stderr, "rcmsim: error: %s\n", message.c_str());
+}
+
+int failBeforeRun(const std::exception& e) {
+  printError(e.what());
+  return dynamic_cast<const UsageError*>(&e) ? run::toInt(run::ExitCode::kUsage)
+                                             : run::toInt(run::ExitCode::kBadInput);
 }
 
 int runCommandLine(int argc, char** argv) {

@@ -97,12 +97,8 @@ int runCommand(const Args& raw) {
       for (const auto& cam : {vc.camera, vc.closeup_camera}) cam.validateAgainst(runner->worldModel().get());
       render::findExecutable("ffmpeg");
     }
-  } catch (const UsageError& e) {
-    printError(e.what());
-    return run::toInt(run::ExitCode::kUsage);
   } catch (const std::exception& e) {
-    printError(e.what());
-    return run::toInt(run::ExitCode::kBadInput);
+    return failBeforeRun(e);
   }
 
   const scenario::Scenario& s = runner->scenario();
@@ -255,12 +251,8 @@ int infoCommand(const Args& raw) {
     auto model = sim::loadWorld(dir + "/world.xml.in", cfg);
     std::fputs(sim::describeWorld(model.get(), cfg).c_str(), stdout);
     return 0;
-  } catch (const UsageError& e) {
-    printError(e.what());
-    return run::toInt(run::ExitCode::kUsage);
   } catch (const std::exception& e) {
-    printError(e.what());
-    return run::toInt(run::ExitCode::kBadInput);
+    return failBeforeRun(e);
   }
 }
 

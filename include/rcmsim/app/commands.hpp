@@ -1,6 +1,7 @@
 // The subcommands of the rcmsim command line, one function each.
 #pragma once
 
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,9 @@ int sweepPlotCommand(const Args& args);
 
 /// Prints "rcmsim: error: <message>" on stderr (one line).
 void printError(const std::string& message);
+
+/// Reports an error caught before a run started and returns its exit status: 1 for a bad
+/// command line (UsageError), 2 for any other bad input.
+int failBeforeRun(const std::exception& e);
 
 }  // namespace rcmsim::app
