@@ -106,6 +106,21 @@ std::string ringGeoms(const WorldConfig& cfg) {
   return os.str();
 }
 
+std::string ringContactPairs(const WorldConfig& cfg) {
+  // the contacts MuJoCo's dynamic detection would create for the shaft and each ring capsule,
+  // as explicit pairs (the world uses collision="predefined": no broadphase per step). A pair
+  // does not mix its geoms' parameters, so it states the mixed values: condim 3, the geoms'
+  // common friction as [slide slide spin roll roll], their common solref
+  std::ostringstream os;
+  for (int k = 0; k < cfg.trocar_ring_segments; ++k) {
+    os << "    <pair geom1=\"tool_shaft\" geom2=\"trocar_ring_" << k << "\" condim=\"3\" friction=\""
+       << num(cfg.trocar_friction) << " " << num(cfg.trocar_friction)
+       << " 0.005 0.0001 0.0001\" solref=\"" << num(std::max(0.002, 2.0 * cfg.timestep))
+       << " 1\"/>\n";
+  }
+  return os.str();
+}
+
 std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
   const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
   const Eigen::Quaterniond q_WR(X_WR.linear());
@@ -130,6 +145,7 @@ std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
   v["trocar_normal_stiffness"] = num(cfg.normalStiffness());
   v["trocar_normal_damping"] = num(cfg.normalDamping());
   v["trocar_ring_geoms"] = ringGeoms(cfg);
+  v["trocar_contact_pairs"] = ringContactPairs(cfg);
   std::string q;
   for (int i = 0; i < control::kArmDof; ++i) q += (i ? " " : "") + num(cfg.q_initial[i]);
   v["initial_qpos"] = q;

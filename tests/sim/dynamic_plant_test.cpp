@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <regex>
+#include <string>
 
 #include "mujoco_fixture.hpp"
 #include "rcmsim/control/trocar_frame.hpp"
@@ -190,6 +192,47 @@ TEST_F(DynamicPlantTest, ToolPushesTheRingAndContactForceBalancesTheMount) {
   // the ring is pushed in the direction the tool moves (+y for a positive joint1 rate at x > 0)
   EXPECT_GT(p.trocarDisplacementWorld().y(), 0.9 * x);
   EXPECT_GT(p.trocarContactForceWorld().y(), 0.0);
+}
+
+// the world's explicit tool/ring contact pairs (collision="predefined") produce the contacts
+// MuJoCo's own dynamic detection produces from the geoms' contype/conaffinity and mixed
+// parameters: the same run on both models gives the same ring push and contact force
+TEST_F(DynamicPlantTest, PredefinedRingPairsMatchDynamicCollisionDetection) {
+  WorldConfig cfg = toolThroughTrocarConfig();
+  const std::string xml = generateWorldXml(readTextFile(test::worldTemplatePath()),
+                                           "world.xml.in", cfg);
+  ASSERT_NE(xml.find("collision=\"predefined\""), std::string::npos);
+  std::string dynamic_xml = std::regex_replace(xml, std::regex(R"(<pair [^>]*/>)"), "");
+  dynamic_xml = std::regex_replace(dynamic_xml, std::regex("collision=\"predefined\""),
+                                   "collision=\"all\"");
+  ASSERT_EQ(dynamic_xml.find("<pair"), std::string::npos);
+  DynamicPlant pairs(MjModelShared(loadModelFromString(xml, "pairs.xml")), 0.001);
+  DynamicPlant dynamic(MjModelShared(loadModelFromString(dynamic_xml, "dynamic.xml")), 0.001);
+  ASSERT_EQ(pairs.model()->npair, cfg.trocar_ring_segments);
+  ASSERT_EQ(pairs.model()->opt.collision, mjCOL_PAIR);
+  ASSERT_EQ(dynamic.model()->npair, 0);
+  ASSERT_EQ(dynamic.model()->opt.collision, mjCOL_ALL);
+  JointVector cmd = JointVector::Zero();
+  cmd[0] = 0.02;  // rad/s: the shaft pushes the ring sideways (see the test above)
+  double worst_force = 0.0, worst_disp = 0.0;
+  int max_contacts = 0;
+  for (int s = 0; s < 400; ++s) {
+    ASSERT_EQ(pairs.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(dynamic.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(pairs.trocarContactCount(), dynamic.trocarContactCount()) << "step " << s;
+    max_contacts = std::max(max_contacts, pairs.trocarContactCount());
+    worst_force = std::max(
+        worst_force, (pairs.trocarContactForceWorld() - dynamic.trocarContactForceWorld()).norm());
+    worst_disp = std::max(
+        worst_disp, (pairs.trocarDisplacementWorld() - dynamic.trocarDisplacementWorld()).norm());
+  }
+  std::printf("  up to %d contacts; max force difference %.3g N (force %.3g N), displacement"
+              " difference %.3g m\n", max_contacts, worst_force, pairs.trocarContactForce(),
+              worst_disp);
+  EXPECT_GT(max_contacts, 0);
+  EXPECT_GT(pairs.trocarContactForce(), 0.1);
+  EXPECT_LT(worst_force, 1e-6);
+  EXPECT_LT(worst_disp, 1e-9);
 }
 
 TEST_F(DynamicPlantTest, PlantsShareOneModel) {
