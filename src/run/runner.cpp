@@ -101,7 +101,11 @@ Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::M
 
   // the plant
   if (scenario_.mode == scenario::Mode::kDynamic) {
-    dynamic_ = std::make_unique<sim::DynamicPlant>(worldModel(), scenario_.control.period);
+    dynamic_ = std::make_unique<sim::DynamicPlant>(
+        worldModel(), scenario_.control.period,
+        scenario_.physics.integrator == scenario::PhysicsIntegrator::kImplicit
+            ? sim::Integrator::kImplicit
+            : sim::Integrator::kImplicitFast);
     dynamic_->reset(scenario_.robot.initial_q);
   } else {
     kinematic_ = std::make_unique<control::KinematicPlant>(
@@ -130,7 +134,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
   RunMetrics m;
   m.scenario = s.name;
   m.mode = scenario::toString(s.mode);
-  m.integration = dynamic ? "mujoco" : scenario::toString(s.kinematic.integration);
+  m.integration = dynamic ? std::string("mujoco-") + scenario::toString(s.physics.integrator)
+                          : std::string(scenario::toString(s.kinematic.integration));
   m.has_trocar = dynamic;
 
   std::unique_ptr<TimeseriesWriter> csv;

@@ -200,6 +200,9 @@ const char* toString(KinematicIntegration v) {
 const char* toString(NullspaceMethod v) {
   return v == NullspaceMethod::kAnalytic ? "analytic" : "svd";
 }
+const char* toString(PhysicsIntegrator v) {
+  return v == PhysicsIntegrator::kImplicitFast ? "implicitfast" : "implicit";
+}
 const char* toString(PathFrame v) { return v == PathFrame::kTrocar ? "trocar" : "world"; }
 const char* toString(PathType v) {
   switch (v) {

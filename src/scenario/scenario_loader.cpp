@@ -362,9 +362,15 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
             [&](const YAML::Node& n) { s.duration = readDouble(ctx, n, "duration", "s"); });
   ifPresent(root, "control", [&](const YAML::Node& m) { readControl(ctx, m, s.control); });
   ifPresent(root, "physics", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "physics", {"timestep"});
+    checkKeys(ctx, m, "physics", {"timestep", "integrator"});
     ifPresent(m, "timestep", [&](const YAML::Node& n) {
       s.physics.timestep = readDouble(ctx, n, "physics.timestep", "s");
+    });
+    ifPresent(m, "integrator", [&](const YAML::Node& n) {
+      s.physics.integrator = readEnum<PhysicsIntegrator>(
+          ctx, n, "physics.integrator",
+          {{"implicitfast", PhysicsIntegrator::kImplicitFast},
+           {"implicit", PhysicsIntegrator::kImplicit}});
     });
   });
   ifPresent(root, "robot", [&](const YAML::Node& m) {

@@ -26,8 +26,10 @@ Eigen::Vector3d siteTranslation(const mjData* d, int site) {
 
 }  // namespace
 
-DynamicPlant::DynamicPlant(MjModelShared model, double control_period)
-    : model_(std::move(model)), control_period_(control_period) {
+DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrator integrator)
+    : model_(std::move(model)),
+      control_period_(control_period),
+      integrator_(integrator) {
   if (!model_) throw std::invalid_argument("DynamicPlant: model is null");
   // the control period must hold an integer number of physics steps
   const double h = model_->opt.timestep;
@@ -42,6 +44,7 @@ DynamicPlant::DynamicPlant(MjModelShared model, double control_period)
   }
   substeps_ = static_cast<int>(n);
   layout_ = resolveWorldLayout(model_.get());
+  if (integrator_ == Integrator::kImplicitFast) implicit_fast_.emplace(model_.get());
   data_ = makeData(model_.get());
   reset();
 }
@@ -89,7 +92,11 @@ StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
       const int v = layout_.trocar_dof[i];
       d->qfrc_applied[v] = d->qfrc_bias[v];
     }
-    mj_step2(m, d);
+    if (integrator_ == Integrator::kImplicitFast) {
+      implicit_fast_->step2(m, d);
+    } else {
+      mj_step2(m, d);
+    }
   }
   // mj_step2 leaves the poses at the pre-integration state; they are refreshed on demand
   // (ensurePoses), as the next mj_step1 recomputes them anyway: most control steps read only

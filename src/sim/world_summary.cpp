@@ -36,11 +36,15 @@ std::string describeWorld(const mjModel* m, const WorldConfig& cfg) {
   os << "MuJoCo " << mj_versionString() << " world: nq=" << m->nq << " nv=" << m->nv
      << " nu=" << m->nu << " nbody=" << m->nbody << " ngeom=" << m->ngeom << " nsite=" << m->nsite
      << " ncam=" << m->ncam << " nlight=" << m->nlight << "\n";
-  os << "physics: timestep " << m->opt.timestep << " s, integrator "
+  os << "physics: timestep " << m->opt.timestep << " s, MJCF integrator "
      << (m->opt.integrator == mjINT_IMPLICIT ? "implicit"
          : m->opt.integrator == mjINT_RK4    ? "RK4"
                                              : "Euler")
-     << ", gravity [" << m->opt.gravity[0] << " " << m->opt.gravity[1] << " " << m->opt.gravity[2]
+     << " (the plant steps with physics.integrator, default implicitfast), collision "
+     << (m->opt.collision == mjCOL_PAIR ? "predefined pairs only"
+         : m->opt.collision == mjCOL_DYNAMIC ? "dynamic only"
+                                             : "all")
+     << " (" << m->npair << " pairs), gravity [" << m->opt.gravity[0] << " " << m->opt.gravity[1] << " " << m->opt.gravity[2]
      << "] m/s^2\n";
 
   // bodies with their mass

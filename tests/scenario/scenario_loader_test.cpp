@@ -153,6 +153,7 @@ TEST(ScenarioLoader, MinimalFileGetsTheDocumentedDefaults) {
   EXPECT_TRUE(s.output.plots);
   EXPECT_EQ(s.output.log_every, 1);
   EXPECT_EQ(s.control.nullspace, NullspaceMethod::kAnalytic);
+  EXPECT_EQ(s.physics.integrator, PhysicsIntegrator::kImplicitFast);
   EXPECT_FALSE(s.expect.rcm_error_max.has_value());
   const double q_default[7] = {0, -0.3, 0, -2.2, 0, 2.0, 0.8};
   for (int i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(s.robot.initial_q[i], q_default[i]);
@@ -164,6 +165,7 @@ name: all-keys
 mode: kinematic
 kinematic: {integration: joint}
 control: {nullspace: svd, damping: 0.01, joint_limit_gain: 0.5}
+physics: {integrator: implicit}
 trocar: {clearance: 0.001, normal_stiffness: 800, normal_damping: 2}
 watchdog: {rcm_error_limit: 0.003, trocar_force_limit: 7}
 output:
@@ -179,6 +181,7 @@ path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_tur
   EXPECT_EQ(s.name, "all-keys");
   EXPECT_EQ(s.kinematic.integration, KinematicIntegration::kJoint);
   EXPECT_EQ(s.control.nullspace, NullspaceMethod::kSvd);
+  EXPECT_EQ(s.physics.integrator, PhysicsIntegrator::kImplicit);
   EXPECT_DOUBLE_EQ(s.control.damping, 0.01);
   EXPECT_DOUBLE_EQ(s.trocar.normalStiffness(), 800.0);
   EXPECT_DOUBLE_EQ(s.trocar.normalDamping(), 2.0);
@@ -243,6 +246,9 @@ INSTANTIATE_TEST_SUITE_P(
                 false},
         BadCase{"unknown_mode.yaml", "mode",
                 "'dynamc' is not one of kinematic, dynamic (did you mean 'dynamic'?)", false},
+        BadCase{"unknown_integrator.yaml", "physics.integrator",
+                "'implicitfst' is not one of implicitfast, implicit (did you mean 'implicitfast'?)",
+                false},
         BadCase{"does_not_exist.yaml", "", "cannot open the scenario file (no such file)", false},
         BadCase{"point_outside.yaml", "path.points[2]", "outside the body", false},
         BadCase{"unreachable_trocar.yaml", "trocar.position", "beyond the reach bound", true},

@@ -8,3 +8,4 @@ rcmsim_test(kinematics_crosscheck_test kinematics_crosscheck_test.cpp
 rcmsim_test(dynamic_plant_test dynamic_plant_test.cpp LIBS rcmsim::sim)
 # replaces the global operator new to count allocations: kept in its own binary
 rcmsim_test(dynamic_plant_alloc_test dynamic_plant_alloc_test.cpp LIBS rcmsim::sim)
+rcmsim_test(implicit_fast_step_test implicit_fast_step_test.cpp LIBS rcmsim::sim)

@@ -17,7 +17,8 @@ TEST_F(WorldSummaryTest, ListsElementsAndConfiguredValues) {
   MjModelPtr m = loadWorld(test::worldTemplatePath(), cfg);
   const std::string s = describeWorld(m.get(), cfg);
   for (const char* needle :
-       {"nq=12", "nu=7", "integrator implicit", "timestep 0.001 s", "link7",
+       {"nq=12", "nu=7", "MJCF integrator implicit", "default implicitfast",
+        "collision predefined pairs only (12 pairs)", "timestep 0.001 s", "link7",
         "joint1: hinge, range [-2.8973, 2.8973] rad", "trocar_x: slide", "stiffness 750 N/m",
         "act5 -> joint5: kv 30", "ctrl [-2.61, 2.61] rad/s", "tool: length 0.27 m",
         "lateral stiffness 750 N/m", "cameras: overview incision", "tool_tip", "total mass"}) {

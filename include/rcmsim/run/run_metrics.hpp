@@ -15,7 +15,8 @@ namespace rcmsim::run {
 struct RunMetrics {
   std::string scenario;             ///< scenario name
   std::string mode;                 ///< "kinematic" | "dynamic"
-  std::string integration;          ///< "pose" | "joint" (kinematic), "mujoco" (dynamic)
+  std::string integration;          ///< "pose" | "joint" (kinematic), "mujoco-implicitfast" |
+                                    ///< "mujoco-implicit" (dynamic)
   bool completed{false};            ///< false when the run aborted
   std::string abort_reason;         ///< empty when completed
   std::string end_reason;           ///< "path_end", "duration", "abort"

@@ -18,6 +18,8 @@ enum class Mode { kKinematic, kDynamic };
 enum class KinematicIntegration { kPose, kJoint };
 /// `control.nullspace`: how the alignment task's null-space projector is built.
 enum class NullspaceMethod { kAnalytic, kSvd };
+/// `physics.integrator`: how the dynamic plant advances (docs/world-model.md).
+enum class PhysicsIntegrator { kImplicitFast, kImplicit };
 /// `path.frame`: the frame the path points are given in.
 enum class PathFrame { kTrocar, kWorld };
 /// `path.type`: how the reference polyline is given or generated.
@@ -49,6 +51,8 @@ struct ControlConfig {
 /// `physics:` section (dynamic mode only).
 struct PhysicsConfig {
   double timestep{0.001};  // s, MuJoCo step; control.period must be a whole number of steps
+  // implicitfast: implicit in damping and servo kv (rcmsim's step); implicit: MuJoCo's own
+  PhysicsIntegrator integrator{PhysicsIntegrator::kImplicitFast};
 };
 
 /// `robot:` section.
@@ -171,6 +175,7 @@ struct Scenario {
 const char* toString(Mode v);
 const char* toString(KinematicIntegration v);
 const char* toString(NullspaceMethod v);
+const char* toString(PhysicsIntegrator v);
 const char* toString(PathFrame v);
 const char* toString(PathType v);
 const char* toString(CameraView v);

@@ -2,9 +2,12 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 
 #include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/sim/implicit_fast_step.hpp"
+#include "rcmsim/sim/integrator.hpp"
 #include "rcmsim/sim/mujoco_ptr.hpp"
 #include "rcmsim/sim/world_layout.hpp"
 
@@ -26,7 +29,9 @@ enum class StepStatus {
 ///  - then N times: mj_step1() (positions, velocities, qfrc_bias = C(q, qdot) qdot + g(q) by
 ///    mj_rne), qfrc_applied = qfrc_bias on the arm's 7 dofs and on the 3 trocar dofs (the trocar
 ///    weight is carried by the tissue, so its springs rest at the nominal incision point), then
-///    mj_step2() (actuation, constraints, implicit integration). This cancels gravity and
+///    mj_step2()'s stages (actuation, constraints) and the integrator: ImplicitFastStep for
+///    Integrator::kImplicitFast (the default), MuJoCo's implicit integrator (mj_step2) for
+///    Integrator::kImplicit. This cancels gravity and
 ///    Coriolis/centrifugal forces of the arm (with the tool) exactly at the start of each
 ///    physics step; contact forces are not compensated.
 ///
@@ -36,10 +41,11 @@ enum class StepStatus {
 /// nothing. Units: m, rad, s, N.
 class DynamicPlant {
  public:
-  /// Creates the plant on `model` with control period `control_period` (s) and resets it;
-  /// throws std::invalid_argument for a bad period, WorldError for a model without the world's
-  /// named elements.
-  DynamicPlant(MjModelShared model, double control_period);
+  /// Creates the plant on `model` with control period `control_period` (s), integrated by
+  /// `integrator`, and resets it; throws std::invalid_argument for a bad period, WorldError for
+  /// a model without the world's named elements or one the integrator does not support.
+  DynamicPlant(MjModelShared model, double control_period,
+               Integrator integrator = Integrator::kImplicitFast);
 
   /// Resets to the model's "initial" keyframe (arm at the configured initial angles, trocar at
   /// rest, zero velocities, time 0) and clears the warning counters.
@@ -86,6 +92,8 @@ class DynamicPlant {
   int substeps() const { return substeps_; }
   /// Returns the control period (s).
   double controlPeriod() const { return control_period_; }
+  /// Returns the integrator that advances the plant.
+  Integrator integrator() const { return integrator_; }
 
   /// Returns the shared model.
   const mjModel* model() const { return model_.get(); }
@@ -113,6 +121,8 @@ class DynamicPlant {
   WorldLayout layout_;
   double control_period_{0.0};
   int substeps_{1};
+  Integrator integrator_{Integrator::kImplicitFast};
+  std::optional<ImplicitFastStep> implicit_fast_;  // set for Integrator::kImplicitFast
 };
 
 }  // namespace rcmsim::sim

@@ -1,0 +1,54 @@
+// rcmsim's velocity-implicit integration step for MuJoCo 2.2.2 (MuJoCo 3's "implicitfast").
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+namespace rcmsim::sim {
+
+/// Integrates one physics step implicitly in the velocity-dependent forces whose derivative is
+/// diagonal and cheap: joint damping and the actuators' velocity feedback (a <velocity kv>
+/// servo's force kv (ctrl - qdot)). With h the timestep, M the joint-space inertia (armature
+/// included), B = diag(dof_damping) + sum_a gear_a^2 kv_a e_j e_j^T over the actuators whose
+/// force is not at its forcerange limit, it solves
+///
+///     (M + h B) qacc = qfrc_smooth + qfrc_constraint
+///
+/// by a dense Cholesky factorisation and advances qvel += h qacc, qpos by mj_integratePos with
+/// the new qvel, time += h (semi-implicit Euler), keeping d->qacc (the forward-dynamics
+/// acceleration) as the solver's next warm start, as MuJoCo's own integrators do.
+///
+/// This is MuJoCo's `implicit` integrator without the derivative of the RNE (Coriolis and
+/// centrifugal) forces, i.e. the `implicitfast` integrator of MuJoCo >= 2.3.3, which 2.2.2 does
+/// not have. It matches MuJoCo's Euler integrator exactly when all velocity feedback is joint
+/// damping (tested), and keeps the stiff 1 ms velocity servos stable where the explicit terms
+/// of Euler do not.
+///
+/// Preconditions of the model (checked by the constructor, which throws WorldError): no
+/// activation states (na = 0), every actuator a joint transmission with no dynamics, a fixed
+/// gain and an affine or no bias; no tendons; no fluid forces (density and viscosity 0).
+/// step() allocates nothing.
+class ImplicitFastStep {
+ public:
+  /// Checks the model and allocates the step's buffers; throws WorldError naming the first
+  /// unsupported element.
+  explicit ImplicitFastStep(const mjModel* m);
+
+  /// Runs mj_step2's stages (actuation, acceleration, constraints, acceleration sensors, state
+  /// check) and then the velocity-implicit integration, in place of mj_step2(). `d` must have
+  /// been through mj_step1() (or mj_forward's position and velocity stages) at this state.
+  void step2(const mjModel* m, mjData* d);
+
+  /// Only the integration (after the forward dynamics have filled qM, qfrc_smooth,
+  /// qfrc_constraint, actuator_force at this state).
+  void integrate(const mjModel* m, mjData* d);
+
+ private:
+  int nv_{0};
+  std::vector<mjtNum> H_;     // nv x nv, M + h B, then its Cholesky factor (row-major)
+  std::vector<mjtNum> f_;     // nv, right-hand side
+  std::vector<mjtNum> qacc_;  // nv, implicit acceleration
+};
+
+}  // namespace rcmsim::sim

@@ -1,0 +1,26 @@
+// Which time integrator advances the dynamic plant.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace rcmsim::sim {
+
+/// The dynamic plant's time integrator (scenario key `physics.integrator`, docs/world-model.md).
+enum class Integrator {
+  /// rcmsim's velocity-implicit step (ImplicitFastStep): implicit in the joint damping and the
+  /// velocity servos' kv, explicit in the Coriolis/centrifugal forces, which the arm's drive
+  /// cancels anyway (qfrc_applied = qfrc_bias). The same scheme as MuJoCo >= 2.3.3's
+  /// `implicitfast`, which MuJoCo 2.2.2 lacks. The default.
+  kImplicitFast,
+  /// MuJoCo 2.2.2's own `implicit` integrator (mj_step2): also differentiates the RNE forces,
+  /// about 2.5x the cost per step on the rcmsim world.
+  kImplicit,
+};
+
+/// Returns the scenario spelling of `i`: "implicitfast" or "implicit".
+const char* integratorName(Integrator i);
+/// Parses a scenario spelling; returns nothing for an unknown name.
+std::optional<Integrator> parseIntegrator(const std::string& name);
+
+}  // namespace rcmsim::sim
