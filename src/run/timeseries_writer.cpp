@@ -16,49 +16,111 @@ std::string TimeseriesWriter::header() {
   return h;
 }
 
-TimeseriesWriter::TimeseriesWriter(const std::string& path) : file_(path) {
+namespace {
+
+// appends one value (',' first unless at the start); non-finite values leave the field empty
+std::size_t put(char* buf, std::size_t len, double x) {
+  if (len > 0) buf[len++] = ',';
+  if (!std::isfinite(x)) return len;
+  const auto res = std::to_chars(buf + len, buf + 2048, x);
+  return static_cast<std::size_t>(res.ptr - buf);
+}
+
+std::size_t put(char* buf, std::size_t len, int x) {
+  if (len > 0) buf[len++] = ',';
+  const auto res = std::to_chars(buf + len, buf + 2048, x);
+  return static_cast<std::size_t>(res.ptr - buf);
+}
+
+}  // namespace
+
+std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
+  std::size_t n = 0;
+  n = put(buf, n, r.t_s);
+  n = put(buf, n, r.phase);
+  n = put(buf, n, r.rcm_error_m);
+  n = put(buf, n, r.path_error_m);
+  n = put(buf, n, r.alignment_error);
+  n = put(buf, n, r.tip_to_incision_m);
+  n = put(buf, n, r.path_progress);
+  for (int i = 0; i < 3; ++i) n = put(buf, n, r.p_WT[i]);
+  for (int i = 0; i < control::kArmDof; ++i) n = put(buf, n, r.q_rad[i]);
+  for (int i = 0; i < control::kArmDof; ++i) n = put(buf, n, r.qd_cmd_rad_s[i]);
+  n = put(buf, n, r.trocar_force_n);
+  n = put(buf, n, r.trocar_displacement_m);
+  n = put(buf, n, r.status);
+  buf[n++] = '\n';
+  return n;
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::string& path)
+    : file_(path), chunks_(new Chunk[kChunks]) {
   const std::string h = header() + "\n";
   if (std::fwrite(h.data(), 1, h.size(), file_.stream()) != h.size()) {
     throw std::runtime_error(path + ": write failed");
   }
+  thread_ = std::thread([this] { writerLoop(); });
 }
 
-void TimeseriesWriter::put(double x) {
-  if (len_ > 0) buf_[len_++] = ',';
-  if (!std::isfinite(x)) {
-    // empty field: CSV readers (pandas, numpy.genfromtxt) read it as missing
-    return;
-  }
-  auto res = std::to_chars(buf_.data() + len_, buf_.data() + buf_.size(), x);
-  len_ = static_cast<std::size_t>(res.ptr - buf_.data());
-}
+TimeseriesWriter::~TimeseriesWriter() { stopThread(); }
 
-void TimeseriesWriter::put(int x) {
-  if (len_ > 0) buf_[len_++] = ',';
-  auto res = std::to_chars(buf_.data() + len_, buf_.data() + buf_.size(), x);
-  len_ = static_cast<std::size_t>(res.ptr - buf_.data());
-}
-
-void TimeseriesWriter::write(const TimeseriesRow& r) {
-  len_ = 0;
-  put(r.t_s);
-  put(r.phase);
-  put(r.rcm_error_m);
-  put(r.path_error_m);
-  put(r.alignment_error);
-  put(r.tip_to_incision_m);
-  put(r.path_progress);
-  for (int i = 0; i < 3; ++i) put(r.p_WT[i]);
-  for (int i = 0; i < control::kArmDof; ++i) put(r.q_rad[i]);
-  for (int i = 0; i < control::kArmDof; ++i) put(r.qd_cmd_rad_s[i]);
-  put(r.trocar_force_n);
-  put(r.trocar_displacement_m);
-  put(r.status);
-  buf_[len_++] = '\n';
-  std::fwrite(buf_.data(), 1, len_, file_.stream());
+void TimeseriesWriter::write(const TimeseriesRow& row) {
+  Chunk& c = chunks_[handed_ % kChunks];  // handed_ changes only on this thread
+  c.rows[c.n++] = row;
   ++rows_;
+  if (c.n == kChunkRows) handOver();
 }
 
-void TimeseriesWriter::finish() { file_.commit(); }
+void TimeseriesWriter::handOver() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  ++handed_;
+  cv_.notify_all();
+  // the next slot is free once the writer is fewer than kChunks chunks behind
+  cv_.wait(lock, [this] { return handed_ - written_ < kChunks; });
+  chunks_[handed_ % kChunks].n = 0;
+}
+
+void TimeseriesWriter::writerLoop() {
+  std::array<char, 2048> line{};
+  for (;;) {
+    long long k = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [this] { return written_ < handed_ || stop_; });
+      if (written_ == handed_) return;  // stopped with nothing left
+      k = written_;
+    }
+    const Chunk& c = chunks_[k % kChunks];
+    bool ok = true;
+    for (int i = 0; i < c.n; ++i) {
+      const std::size_t len = formatRow(c.rows[i], line.data());
+      ok = ok && std::fwrite(line.data(), 1, len, file_.stream()) == len;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    write_failed_ = write_failed_ || !ok;
+    ++written_;
+    cv_.notify_all();
+  }
+}
+
+void TimeseriesWriter::stopThread() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void TimeseriesWriter::finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (chunks_[handed_ % kChunks].n > 0) ++handed_;  // the partial chunk
+  }
+  stopThread();  // the thread writes every handed chunk before it stops
+  if (write_failed_) throw std::runtime_error(file_.path() + ": write failed");
+  file_.commit();
+}
 
 }  // namespace rcmsim::run

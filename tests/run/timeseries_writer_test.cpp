@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -67,6 +70,34 @@ TEST(TimeseriesWriter, RowsRoundTripExactlyAndAppearOnlyAfterFinish) {
   EXPECT_EQ(std::strtod(col("rcm_error_m").c_str(), nullptr), r.rcm_error_m);
   EXPECT_EQ(col("path_error_m"), "");  // NaN is an empty field
   EXPECT_EQ(std::strtod(col("q4_rad").c_str(), nullptr), -2.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TimeseriesWriter, ManyChunksArriveCompleteAndInOrder) {
+  // more rows than the chunks in rotation hold, so write() has to wait for the writer thread
+  const auto dir = scratch("chunks");
+  const auto path = (dir / "timeseries.csv").string();
+  const int n = TimeseriesWriter::kChunkRows * (TimeseriesWriter::kChunks * 3) + 17;
+  std::string expected = TimeseriesWriter::header() + "\n";
+  std::array<char, 2048> line{};
+  {
+    TimeseriesWriter w(path);
+    TimeseriesRow r;
+    for (int k = 0; k < n; ++k) {
+      r.t_s = 0.001 * k;
+      r.phase = k % 3;
+      r.rcm_error_m = 1e-6 * std::sin(0.01 * k);
+      r.q_rad[3] = -2.0 + 1e-4 * k;
+      w.write(r);
+      expected.append(line.data(), TimeseriesWriter::formatRow(r, line.data()));
+    }
+    w.finish();
+    EXPECT_EQ(w.rows(), n);
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(got.size(), expected.size());
+  EXPECT_TRUE(got == expected);  // every row once, in the order written
   std::filesystem::remove_all(dir);
 }
 

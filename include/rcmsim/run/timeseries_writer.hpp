@@ -2,8 +2,12 @@
 #pragma once
 
 #include <array>
+#include <condition_variable>
+#include <cstddef>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "rcmsim/control/arm_model.hpp"
 #include "rcmsim/run/atomic_file.hpp"
@@ -28,28 +32,61 @@ struct TimeseriesRow {
 };
 
 /// Writes "<dir>/timeseries.csv" through an AtomicFile: the file gets its final name on
-/// finish(), so an interrupted run leaves no half-written CSV under that name. Formatting uses
-/// std::to_chars (shortest round-trip representation) into a fixed buffer: no allocation per row.
+/// finish(), so an interrupted run leaves no half-written CSV under that name.
+///
+/// Formatting (std::to_chars, the shortest round-trip representation) and writing run on a
+/// writer thread, off the control loop: write() copies the row into a chunk of kChunkRows rows,
+/// and a full chunk is handed to the thread (one mutex hand-over per chunk). kChunks chunks
+/// rotate, so memory is constant (about 0.4 MB) and rows reach the disk at most a few chunks
+/// behind the run; write() waits only when the thread is kChunks chunks behind. The bytes are
+/// those of formatting every row in order on one thread. Nothing allocates per row.
 class TimeseriesWriter {
  public:
-  /// Opens the temporary file and writes the header; throws std::runtime_error on failure.
+  static constexpr int kChunkRows = 512;  ///< rows per hand-over
+  static constexpr int kChunks = 4;       ///< chunks in rotation
+
+  /// Opens the temporary file, writes the header and starts the writer thread; throws
+  /// std::runtime_error on failure.
   explicit TimeseriesWriter(const std::string& path);
-  /// Appends one row.
+  /// Stops the writer thread; without finish() the temporary file is removed.
+  ~TimeseriesWriter();
+  TimeseriesWriter(const TimeseriesWriter&) = delete;
+  TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
+
+  /// Appends one row (copied; formatted and written later, in order).
   void write(const TimeseriesRow& row);
-  /// Flushes and renames into place.
+  /// Writes the remaining rows, stops the thread, flushes and renames into place; throws
+  /// std::runtime_error when a write failed.
   void finish();
-  /// Number of rows written.
+  /// Number of rows appended.
   long long rows() const { return rows_; }
   /// The CSV header line (without newline).
   static std::string header();
+  /// Formats `row` as one CSV line with its newline into `buf` (at least 2048 chars); returns
+  /// the length.
+  static std::size_t formatRow(const TimeseriesRow& row, char* buf);
 
  private:
-  void put(double x);
-  void put(int x);
+  struct Chunk {
+    std::array<TimeseriesRow, kChunkRows> rows;
+    int n{0};
+  };
+  void handOver();
+  void writerLoop();
+  void stopThread();
+
   AtomicFile file_;
-  std::array<char, 2048> buf_{};
-  std::size_t len_{0};
+  std::unique_ptr<Chunk[]> chunks_;
   long long rows_{0};
+  // shared with the writer thread, under mutex_: chunks handed over and chunks written (chunk
+  // k lives in slot k % kChunks)
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  long long handed_{0};
+  long long written_{0};
+  bool stop_{false};
+  bool write_failed_{false};
+  std::thread thread_;
 };
 
 }  // namespace rcmsim::run
