@@ -2,7 +2,9 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <chrono>
 #include <memory>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +15,8 @@
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/scenario/path_points.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
+#include "rcmsim/sim/dynamic_plant.hpp"
+#include "rcmsim/sim/implicit_fast_step.hpp"
 #include "rcmsim/sim/world_loader.hpp"
 
 namespace {
@@ -84,19 +88,93 @@ void BM_Kinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_Kinematics);
 
-void BM_PhysicsStep_Bare(benchmark::State& state) {
+// the default scene's world and its keyframe, stepped without controller or compensation; the
+// arm sags under gravity with zero servo commands, so the state is reset to the keyframe every
+// 1000 steps (1 s) outside the timed region, keeping joint limits and the floor out of reach
+void physicsStepBare(benchmark::State& state, bool mujoco_implicit) {
   const scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
   sim::MjModelPtr m = sim::loadWorld(kModels + "/world.xml.in", run::worldConfigFor(s));
   sim::MjDataPtr d(mj_makeData(m.get()));
-  if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);
+  sim::ImplicitFastStep fast(m.get());
+  int k = 0;
   for (auto _ : state) {
-    mj_step(m.get(), d.get());
+    if (k++ % 1000 == 0) {
+      state.PauseTiming();
+      mj_resetDataKeyframe(m.get(), d.get(), 0);
+      state.ResumeTiming();
+    }
+    if (mujoco_implicit) {
+      mj_step(m.get(), d.get());
+    } else {
+      mj_step1(m.get(), d.get());
+      fast.step2(m.get(), d.get());
+    }
   }
 }
+
+// the physics step of the default scene as the plant runs it (physics.integrator implicitfast):
+// mj_step1 + ImplicitFastStep::step2, i.e. mj_step with a velocity-implicit integrator
+void BM_PhysicsStep_Bare(benchmark::State& state) { physicsStepBare(state, false); }
 BENCHMARK(BM_PhysicsStep_Bare);
 
-void BM_HeadlessRun(benchmark::State& state) {
-  const scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
+// mj_step with MuJoCo 2.2.2's own implicit integrator (physics.integrator implicit)
+void BM_PhysicsStep_MuJoCoImplicit(benchmark::State& state) { physicsStepBare(state, true); }
+BENCHMARK(BM_PhysicsStep_MuJoCoImplicit);
+
+scenario::Scenario defaultScenario(scenario::PhysicsIntegrator integrator) {
+  scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
+  s.physics.integrator = integrator;
+  return s;
+}
+
+// records the joint commands of a run, to replay its physics alone
+class CommandRecorder : public run::StepObserver {
+ public:
+  void onStep(const run::StepSample& sample) override { cmds.push_back(sample.control->qd_cmd); }
+  std::vector<control::JointVector> cmds;
+};
+
+// the physics of a whole default.yaml run alone: the plant (gravity and Coriolis compensation,
+// contacts with the trocar, the integrator) replays the run's recorded joint commands, without
+// controller, metrics or logging. This is the floor BM_HeadlessRun is compared with.
+void physicsReplay(benchmark::State& state, scenario::PhysicsIntegrator integrator) {
+  const scenario::Scenario s = defaultScenario(integrator);
+  CommandRecorder rec;
+  run::RunOptions opt;
+  opt.observer = &rec;
+  run::Runner(s, kModels).run(opt);
+  // the plant's own copy of the world, as the runner builds it
+  sim::MjModelShared m(sim::loadWorld(kModels + "/world.xml.in", run::worldConfigFor(s)));
+  sim::DynamicPlant plant(m, s.control.period,
+                          integrator == scenario::PhysicsIntegrator::kImplicit
+                              ? sim::Integrator::kImplicit
+                              : sim::Integrator::kImplicitFast);
+  double wall = 0.0;
+  long long steps = 0;
+  for (auto _ : state) {
+    plant.reset(s.robot.initial_q);
+    const auto t0 = std::chrono::steady_clock::now();
+    // the last recorded command is never applied by the runner (the run ends after it)
+    for (std::size_t k = 0; k + 1 < rec.cmds.size(); ++k) plant.step(rec.cmds[k]);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    steps += static_cast<long long>(rec.cmds.size()) - 1;
+  }
+  state.counters["us_per_control_step"] = steps > 0 ? 1e6 * wall / static_cast<double>(steps) : 0.0;
+  state.counters["realtime_factor"] = wall > 0 ? steps * s.control.period / wall : 0.0;
+}
+void BM_PhysicsReplay(benchmark::State& state) {
+  physicsReplay(state, scenario::PhysicsIntegrator::kImplicitFast);
+}
+BENCHMARK(BM_PhysicsReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
+void BM_PhysicsReplay_MuJoCoImplicit(benchmark::State& state) {
+  physicsReplay(state, scenario::PhysicsIntegrator::kImplicit);
+}
+BENCHMARK(BM_PhysicsReplay_MuJoCoImplicit)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// a whole default.yaml run without video or plots (with timeseries.csv and metrics.json when
+// csv:1); the counters come from the runner's own timing of its loop
+void headlessRun(benchmark::State& state, scenario::PhysicsIntegrator integrator) {
+  const scenario::Scenario s = defaultScenario(integrator);
   double sim_time = 0.0, wall_time = 0.0;
   long long steps = 0;
   for (auto _ : state) {
@@ -112,7 +190,23 @@ void BM_HeadlessRun(benchmark::State& state) {
   state.counters["wall_s_per_sim_s"] = sim_time > 0 ? wall_time / sim_time : 0.0;
   state.counters["us_per_control_step"] = steps > 0 ? 1e6 * wall_time / static_cast<double>(steps) : 0.0;
 }
-BENCHMARK(BM_HeadlessRun)->Arg(1)->ArgName("csv")->Unit(benchmark::kMillisecond)->Iterations(3);
+void BM_HeadlessRun(benchmark::State& state) {
+  headlessRun(state, scenario::PhysicsIntegrator::kImplicitFast);
+}
+BENCHMARK(BM_HeadlessRun)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("csv")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+void BM_HeadlessRun_MuJoCoImplicit(benchmark::State& state) {
+  headlessRun(state, scenario::PhysicsIntegrator::kImplicit);
+}
+BENCHMARK(BM_HeadlessRun_MuJoCoImplicit)
+    ->Arg(1)
+    ->ArgName("csv")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 
