@@ -63,11 +63,9 @@ void ImplicitFastStep::integrate(const mjModel* m, mjData* d) {
   if (!(m->opt.disableflags & mjDSBL_ACTUATION)) {
     for (int a = 0; a < m->nu; ++a) {
       if (m->actuator_biastype[a] != mjBIAS_AFFINE) continue;
-      // a force held at its limit does not change with the velocity
-      if (m->actuator_forcelimited[a]) {
-        const mjtNum f = d->actuator_force[a];
-        if (f <= m->actuator_forcerange[2 * a] || f >= m->actuator_forcerange[2 * a + 1]) continue;
-      }
+      // kept while the force is clamped at its forcerange, as MuJoCo's derivative does: the
+      // true derivative is then 0, but dropping it makes the step explicit exactly when the
+      // velocity error is large, and a clamped 1 ms servo then chatters around its command
       const int v = m->jnt_dofadr[m->actuator_trnid[2 * a]];
       const mjtNum gear = m->actuator_gear[6 * a];
       // force = gain ctrl + b0 + b1 length + b2 velocity, velocity = gear qvel[v]

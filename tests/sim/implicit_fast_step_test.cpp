@@ -171,6 +171,34 @@ TEST_F(ImplicitFastStepTest, CloseToMuJoCoImplicitOnTheWorld) {
   EXPECT_LT(worst, 1e-5);
 }
 
+// command steps that saturate the wrist servos (0.08 rad/s * kv 300 = 24 N m > 12 N m) every
+// 80 ms: the servo's kv stays in the implicit operator while its force is clamped, as in
+// MuJoCo's derivative, so the two integrators still agree (dropping it there made the clamped
+// servo chatter and doubled the RCM error peaks of the tilted-normal scenario)
+TEST_F(ImplicitFastStepTest, CloseToMuJoCoImplicitWhenServoForcesSaturate) {
+  MjModelShared m(loadWorld(test::worldTemplatePath(), WorldConfig{}));
+  DynamicPlant fast(m, 0.001, Integrator::kImplicitFast);
+  DynamicPlant full(m, 0.001, Integrator::kImplicit);
+  const int a5 = mj_name2id(m.get(), mjOBJ_ACTUATOR, "act5");
+  double worst = 0.0;
+  int saturated = 0;
+  for (int s = 0; s < 800; ++s) {
+    control::JointVector cmd = control::JointVector::Zero();
+    const double level = 0.08 * ((s / 80) % 2 == 0 ? 1.0 : -1.0);  // rad/s, flips every 80 ms
+    for (int i = 4; i < 7; ++i) cmd[i] = level;
+    ASSERT_EQ(fast.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(full.step(cmd), StepStatus::kOk);
+    if (std::abs(fast.data()->actuator_force[a5]) >= m->actuator_forcerange[2 * a5 + 1]) {
+      ++saturated;
+    }
+    worst = std::max(worst, (fast.qd() - full.qd()).cwiseAbs().maxCoeff());
+  }
+  std::printf("  %d of 800 periods with joint 5's servo at its force limit; max |qdot_fast -"
+              " qdot_implicit| %.3g rad/s\n", saturated, worst);
+  EXPECT_GT(saturated, 0);
+  EXPECT_LT(worst, 2e-3);
+}
+
 TEST_F(ImplicitFastStepTest, RejectsModelsItDoesNotIntegrate) {
   const std::string filtered = testArm(
       R"(<general joint="j1" dyntype="filter" dynprm="0.05" gainprm="1"/>)", 0.1, 0.1);

@@ -10,8 +10,8 @@ namespace rcmsim::sim {
 /// Integrates one physics step implicitly in the velocity-dependent forces whose derivative is
 /// diagonal and cheap: joint damping and the actuators' velocity feedback (a <velocity kv>
 /// servo's force kv (ctrl - qdot)). With h the timestep, M the joint-space inertia (armature
-/// included), B = diag(dof_damping) + sum_a gear_a^2 kv_a e_j e_j^T over the actuators whose
-/// force is not at its forcerange limit, it solves
+/// included), B = diag(dof_damping) + sum_a gear_a^2 kv_a e_j e_j^T over the actuators (also
+/// while a force is clamped at its forcerange, as in MuJoCo's own derivative), it solves
 ///
 ///     (M + h B) qacc = qfrc_smooth + qfrc_constraint
 ///
