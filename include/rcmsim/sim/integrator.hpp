@@ -1,9 +1,6 @@
 // Which time integrator advances the dynamic plant.
 #pragma once
 
-#include <optional>
-#include <string>
-
 namespace rcmsim::sim {
 
 /// The dynamic plant's time integrator (scenario key `physics.integrator`, docs/world-model.md).
@@ -17,10 +14,5 @@ enum class Integrator {
   /// about 2.5x the cost per step on the rcmsim world.
   kImplicit,
 };
-
-/// Returns the scenario spelling of `i`: "implicitfast" or "implicit".
-const char* integratorName(Integrator i);
-/// Parses a scenario spelling; returns nothing for an unknown name.
-std::optional<Integrator> parseIntegrator(const std::string& name);
 
 }  // namespace rcmsim::sim
