@@ -11,7 +11,7 @@ PlotCanvas::PlotCanvas(int width, int height, int font_scale) : width_(width), h
   // an empty model whose only job is to size the off-screen buffer
   const std::string xml = "<mujoco><visual><global offwidth=\"" + std::to_string(width) +
                           "\" offheight=\"" + std::to_string(height) +
-                          "\"/></visual><worldbody/></mujoco>";
+                          "\"/><quality shadowsize=\"0\"/></visual><worldbody/></mujoco>";
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "rcmsim_plot_canvas.xml";
