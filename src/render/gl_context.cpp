@@ -2,6 +2,9 @@
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <mutex>
 #include <string>
@@ -35,6 +38,15 @@ const OsMesaApi& osmesa() {
   static OsMesaApi api;
   static std::once_flag once;
   std::call_once(once, [] {
+#if defined(__GLIBC__)
+    // llvmpipe mallocs and frees a few MB per frame. glibc's adaptive thresholds (set by the
+    // largest block freed so far) then either mmap/munmap those blocks or trim the heap after
+    // every frame, and each frame pays fresh zeroed pages: a default run with video took 13 s
+    // instead of 9 s, 1.5 s of it in the kernel, once the process stopped freeing a 10 MB block
+    // early on. Fixed thresholds keep the blocks in the heap (rendering processes only).
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
     void* lib = nullptr;
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
       lib = dlopen(name, RTLD_NOW | RTLD_GLOBAL);
