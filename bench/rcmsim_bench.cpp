@@ -2,11 +2,10 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
-#include <chrono>
 #include <memory>
-#include <vector>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rcmsim/control/control_stack.hpp"
 #include "rcmsim/control/kinematic_plant.hpp"
@@ -88,10 +87,70 @@ void BM_Kinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_Kinematics);
 
-// the default scene's world and its keyframe, stepped without controller or compensation; the
-// arm sags under gravity with zero servo commands, so the state is reset to the keyframe every
-// 1000 steps (1 s) outside the timed region, keeping joint limits and the floor out of reach
-void physicsStepBare(benchmark::State& state, bool mujoco_implicit) {
+scenario::Scenario defaultScenario(scenario::PhysicsIntegrator integrator) {
+  scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
+  s.physics.integrator = integrator;
+  return s;
+}
+
+sim::Integrator simIntegrator(scenario::PhysicsIntegrator i) {
+  return i == scenario::PhysicsIntegrator::kImplicit ? sim::Integrator::kImplicit
+                                                     : sim::Integrator::kImplicitFast;
+}
+
+// records the joint commands of a run, to replay its physics alone
+class CommandRecorder : public run::StepObserver {
+ public:
+  void onStep(const run::StepSample& sample) override { cmds.push_back(sample.control->qd_cmd); }
+  std::vector<control::JointVector> cmds;
+};
+
+// The physics steps of a default.yaml run, alone: the commands of a whole run are recorded
+// once, then each benchmark iteration is one physics step of the plant on them (servo set-points,
+// mj_step1, gravity/Coriolis compensation, the integrator, the state check): the approach, the
+// insertion with its trocar contacts, in order, restarting from the initial state after the
+// last command. No controller, metrics or logging: this is the floor BM_HeadlessRun is measured
+// against ("the bare physics steps of the same run"). control.period = timestep, so one plant
+// step is one mj_step.
+void physicsStepOfTheRun(benchmark::State& state, scenario::PhysicsIntegrator integrator) {
+  const scenario::Scenario s = defaultScenario(integrator);
+  CommandRecorder rec;
+  run::RunOptions opt;
+  opt.observer = &rec;
+  run::Runner(s, kModels).run(opt);
+  // the last recorded command is never applied by the runner (the run ends after it)
+  rec.cmds.pop_back();
+  sim::MjModelShared m(sim::loadWorld(kModels + "/world.xml.in", run::worldConfigFor(s)));
+  sim::DynamicPlant plant(m, s.control.period, simIntegrator(integrator));
+  if (plant.substeps() != 1) throw std::runtime_error("bench: control.period != timestep");
+  plant.reset(s.robot.initial_q);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (k == rec.cmds.size()) {
+      state.PauseTiming();
+      plant.reset(s.robot.initial_q);
+      k = 0;
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(plant.step(rec.cmds[k++]));
+  }
+  state.counters["run_steps"] = static_cast<double>(rec.cmds.size());
+}
+
+void BM_PhysicsStep_Bare(benchmark::State& state) {
+  physicsStepOfTheRun(state, scenario::PhysicsIntegrator::kImplicitFast);
+}
+BENCHMARK(BM_PhysicsStep_Bare)->MinTime(2.0);
+void BM_PhysicsStep_Bare_MuJoCoImplicit(benchmark::State& state) {
+  physicsStepOfTheRun(state, scenario::PhysicsIntegrator::kImplicit);
+}
+BENCHMARK(BM_PhysicsStep_Bare_MuJoCoImplicit)->MinTime(2.0);
+
+// for the 8 us anchor (mj_step on a capsule arm): the default world stepped from its keyframe
+// with zero commands, no compensation and no contacts; the arm sags under gravity, so the state
+// is reset to the keyframe every 1000 steps (1 s) outside the timing, before it meets its joint
+// limits. Keyframe: mj_step1 + ImplicitFastStep; Keyframe_MuJoCoImplicit: literal mj_step.
+void physicsStepKeyframe(benchmark::State& state, bool mujoco_implicit) {
   const scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
   sim::MjModelPtr m = sim::loadWorld(kModels + "/world.xml.in", run::worldConfigFor(s));
   sim::MjDataPtr d(mj_makeData(m.get()));
@@ -111,65 +170,12 @@ void physicsStepBare(benchmark::State& state, bool mujoco_implicit) {
     }
   }
 }
-
-// the physics step of the default scene as the plant runs it (physics.integrator implicitfast):
-// mj_step1 + ImplicitFastStep::step2, i.e. mj_step with a velocity-implicit integrator
-void BM_PhysicsStep_Bare(benchmark::State& state) { physicsStepBare(state, false); }
-BENCHMARK(BM_PhysicsStep_Bare);
-
-// mj_step with MuJoCo 2.2.2's own implicit integrator (physics.integrator implicit)
-void BM_PhysicsStep_MuJoCoImplicit(benchmark::State& state) { physicsStepBare(state, true); }
-BENCHMARK(BM_PhysicsStep_MuJoCoImplicit);
-
-scenario::Scenario defaultScenario(scenario::PhysicsIntegrator integrator) {
-  scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
-  s.physics.integrator = integrator;
-  return s;
+void BM_PhysicsStep_Keyframe(benchmark::State& state) { physicsStepKeyframe(state, false); }
+BENCHMARK(BM_PhysicsStep_Keyframe);
+void BM_PhysicsStep_Keyframe_MuJoCoImplicit(benchmark::State& state) {
+  physicsStepKeyframe(state, true);
 }
-
-// records the joint commands of a run, to replay its physics alone
-class CommandRecorder : public run::StepObserver {
- public:
-  void onStep(const run::StepSample& sample) override { cmds.push_back(sample.control->qd_cmd); }
-  std::vector<control::JointVector> cmds;
-};
-
-// the physics of a whole default.yaml run alone: the plant (gravity and Coriolis compensation,
-// contacts with the trocar, the integrator) replays the run's recorded joint commands, without
-// controller, metrics or logging. This is the floor BM_HeadlessRun is compared with.
-void physicsReplay(benchmark::State& state, scenario::PhysicsIntegrator integrator) {
-  const scenario::Scenario s = defaultScenario(integrator);
-  CommandRecorder rec;
-  run::RunOptions opt;
-  opt.observer = &rec;
-  run::Runner(s, kModels).run(opt);
-  // the plant's own copy of the world, as the runner builds it
-  sim::MjModelShared m(sim::loadWorld(kModels + "/world.xml.in", run::worldConfigFor(s)));
-  sim::DynamicPlant plant(m, s.control.period,
-                          integrator == scenario::PhysicsIntegrator::kImplicit
-                              ? sim::Integrator::kImplicit
-                              : sim::Integrator::kImplicitFast);
-  double wall = 0.0;
-  long long steps = 0;
-  for (auto _ : state) {
-    plant.reset(s.robot.initial_q);
-    const auto t0 = std::chrono::steady_clock::now();
-    // the last recorded command is never applied by the runner (the run ends after it)
-    for (std::size_t k = 0; k + 1 < rec.cmds.size(); ++k) plant.step(rec.cmds[k]);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    steps += static_cast<long long>(rec.cmds.size()) - 1;
-  }
-  state.counters["us_per_control_step"] = steps > 0 ? 1e6 * wall / static_cast<double>(steps) : 0.0;
-  state.counters["realtime_factor"] = wall > 0 ? steps * s.control.period / wall : 0.0;
-}
-void BM_PhysicsReplay(benchmark::State& state) {
-  physicsReplay(state, scenario::PhysicsIntegrator::kImplicitFast);
-}
-BENCHMARK(BM_PhysicsReplay)->Unit(benchmark::kMillisecond)->Iterations(3);
-void BM_PhysicsReplay_MuJoCoImplicit(benchmark::State& state) {
-  physicsReplay(state, scenario::PhysicsIntegrator::kImplicit);
-}
-BENCHMARK(BM_PhysicsReplay_MuJoCoImplicit)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_PhysicsStep_Keyframe_MuJoCoImplicit);
 
 // a whole default.yaml run without video or plots (with timeseries.csv and metrics.json when
 // csv:1); the counters come from the runner's own timing of its loop
