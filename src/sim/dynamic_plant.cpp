@@ -44,7 +44,13 @@ DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrato
   }
   substeps_ = static_cast<int>(n);
   layout_ = resolveWorldLayout(model_.get());
-  if (integrator_ == Integrator::kImplicitFast) implicit_fast_.emplace(model_.get());
+  if (integrator_ == Integrator::kImplicitFast) {
+    implicit_fast_.emplace(model_.get());
+  } else if (model_->opt.integrator != mjINT_IMPLICIT) {
+    // mj_step2 follows the MJCF's integrator: MuJoCo's implicit one needs it said there
+    throw WorldError("physics.integrator implicit: the world's MJCF must set <option"
+                     " integrator=\"implicit\"> (it sets another integrator)");
+  }
   data_ = makeData(model_.get());
   reset();
 }

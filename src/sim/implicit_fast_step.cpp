@@ -1,5 +1,6 @@
 #include "rcmsim/sim/implicit_fast_step.hpp"
 
+#include <cassert>
 #include <string>
 
 #include "rcmsim/sim/world_loader.hpp"
@@ -35,6 +36,13 @@ ImplicitFastStep::ImplicitFastStep(const mjModel* m) : nv_(m->nv) {
     if (m->actuator_biastype[a] != mjBIAS_NONE && m->actuator_biastype[a] != mjBIAS_AFFINE) {
       unsupported(who + " with a user bias");
     }
+    // a force that grows with the velocity (biasprm[2] > 0) would make M + h B indefinite
+    if (m->actuator_biastype[a] == mjBIAS_AFFINE && m->actuator_biasprm[mjNBIAS * a + 2] > 0.0) {
+      unsupported(who + " with a positive velocity bias (biasprm[2] > 0)");
+    }
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (m->dof_damping[i] < 0.0) unsupported("negative joint damping (dof " + std::to_string(i) + ")");
   }
   H_.assign(static_cast<size_t>(nv_) * nv_, 0.0);
   f_.assign(nv_, 0.0);
@@ -52,6 +60,7 @@ void ImplicitFastStep::step2(const mjModel* m, mjData* d) {
 }
 
 void ImplicitFastStep::integrate(const mjModel* m, mjData* d) {
+  assert(m->nv == nv_ && "ImplicitFastStep used with another model than its constructor's");
   const int nv = nv_;
   const mjtNum h = m->opt.timestep;
   mjtNum* H = H_.data();
@@ -72,15 +81,19 @@ void ImplicitFastStep::integrate(const mjModel* m, mjData* d) {
       H[v * nv + v] -= h * gear * gear * m->actuator_biasprm[mjNBIAS * a + 2];
     }
   }
-  mju_cholFactor(H, nv, mjMINVAL);
+  // M is positive definite and B >= 0 (checked by the constructor): a rank below nv means a
+  // degenerate inertia; report it as MuJoCo reports a bad acceleration, and do not integrate
+  if (mju_cholFactor(H, nv, mjMINVAL) < nv) {
+    mj_warning(d, mjWARN_BADQACC, 0);
+    return;
+  }
   for (int i = 0; i < nv; ++i) f_[i] = d->qfrc_smooth[i] + d->qfrc_constraint[i];
   mju_cholSolve(qacc_.data(), H, f_.data(), nv);
   // semi-implicit Euler: velocities first, positions with the new velocities
   for (int i = 0; i < nv; ++i) d->qvel[i] += h * qacc_[i];
   mj_integratePos(m, d->qpos, d->qvel, h);
   d->time += h;
-  // the forward-dynamics acceleration warm-starts the next constraint solve
-  mju_copy(d->qacc_warmstart, d->qacc, nv);
+  // qacc_warmstart: mj_fwdConstraint stored it already (MuJoCo 2.2.2's Euler adds nothing)
 }
 
 }  // namespace rcmsim::sim

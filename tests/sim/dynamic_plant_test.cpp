@@ -231,8 +231,8 @@ TEST_F(DynamicPlantTest, PredefinedRingPairsMatchDynamicCollisionDetection) {
               worst_disp);
   EXPECT_GT(max_contacts, 0);
   EXPECT_GT(pairs.trocarContactForce(), 0.1);
-  EXPECT_LT(worst_force, 1e-6);
-  EXPECT_LT(worst_disp, 1e-9);
+  EXPECT_LT(worst_force, 1e-12);  // bit-identical in this run (0 N printed)
+  EXPECT_LT(worst_disp, 1e-15);
 }
 
 TEST_F(DynamicPlantTest, PlantsShareOneModel) {

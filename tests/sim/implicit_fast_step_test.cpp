@@ -168,7 +168,7 @@ TEST_F(ImplicitFastStepTest, CloseToMuJoCoImplicitOnTheWorld) {
   std::printf("  2 s of joint motion (up to %.3f rad): max |q_fast - q_implicit| %.3g rad\n",
               travel, worst);
   EXPECT_GT(travel, 0.1);
-  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(worst, 1e-6);  // measured 1.6e-7
 }
 
 // command steps that saturate the wrist servos (0.08 rad/s * kv 300 = 24 N m > 12 N m) every
@@ -196,19 +196,32 @@ TEST_F(ImplicitFastStepTest, CloseToMuJoCoImplicitWhenServoForcesSaturate) {
   std::printf("  %d of 800 periods with joint 5's servo at its force limit; max |qdot_fast -"
               " qdot_implicit| %.3g rad/s\n", saturated, worst);
   EXPECT_GT(saturated, 0);
-  EXPECT_LT(worst, 2e-3);
+  EXPECT_LT(worst, 5e-6);  // measured 4.1e-7; 0.176 rad/s when the clamped kv was dropped
 }
 
 TEST_F(ImplicitFastStepTest, RejectsModelsItDoesNotIntegrate) {
-  const std::string filtered = testArm(
-      R"(<general joint="j1" dyntype="filter" dynprm="0.05" gainprm="1"/>)", 0.1, 0.1);
-  MjModelPtr m = loadModelFromString(filtered, "filter_arm.xml");
-  EXPECT_THROW(ImplicitFastStep{m.get()}, WorldError);
-  try {
-    ImplicitFastStep s(m.get());
-  } catch (const WorldError& e) {
-    EXPECT_NE(std::string(e.what()).find("physics.integrator"), std::string::npos) << e.what();
+  // activation dynamics, and a velocity bias that would make M + h B indefinite
+  for (const char* actuator :
+       {R"(<general joint="j1" dyntype="filter" dynprm="0.05" gainprm="1"/>)",
+        R"(<general joint="j1" gainprm="1" biastype="affine" biasprm="0 0 50"/>)"}) {
+    MjModelPtr m = loadModelFromString(testArm(actuator, 0.1, 0.1), "rejected_arm.xml");
+    try {
+      ImplicitFastStep s(m.get());
+      ADD_FAILURE() << "accepted " << actuator;
+    } catch (const WorldError& e) {
+      EXPECT_NE(std::string(e.what()).find("physics.integrator"), std::string::npos) << e.what();
+    }
   }
+}
+
+// physics.integrator implicit runs mj_step2, which follows the MJCF's integrator: a world that
+// sets another one is refused instead of being reported as implicit
+TEST_F(ImplicitFastStepTest, MuJoCoImplicitNeedsTheImplicitMjcf) {
+  MjModelPtr m = loadWorld(test::worldTemplatePath(), WorldConfig{});
+  m->opt.integrator = mjINT_EULER;
+  MjModelShared euler(std::move(m));
+  EXPECT_THROW(DynamicPlant(euler, 0.001, Integrator::kImplicit), WorldError);
+  EXPECT_NO_THROW(DynamicPlant(euler, 0.001, Integrator::kImplicitFast));
 }
 
 }  // namespace

@@ -16,19 +16,23 @@ namespace rcmsim::sim {
 ///     (M + h B) qacc = qfrc_smooth + qfrc_constraint
 ///
 /// by a dense Cholesky factorisation and advances qvel += h qacc, qpos by mj_integratePos with
-/// the new qvel, time += h (semi-implicit Euler), keeping d->qacc (the forward-dynamics
-/// acceleration) as the solver's next warm start, as MuJoCo's own integrators do.
+/// the new qvel, time += h (semi-implicit Euler). The constraint solver's warm start is what
+/// mj_fwdConstraint saved, as with MuJoCo 2.2.2's Euler.
 ///
-/// This is MuJoCo's `implicit` integrator without the derivative of the RNE (Coriolis and
-/// centrifugal) forces, i.e. the `implicitfast` integrator of MuJoCo >= 2.3.3, which 2.2.2 does
-/// not have. It matches MuJoCo's Euler integrator exactly when all velocity feedback is joint
-/// damping (tested), and keeps the stiff 1 ms velocity servos stable where the explicit terms
-/// of Euler do not.
+/// This is MuJoCo 2.2.2's `implicit` integrator without the derivative of the RNE (Coriolis and
+/// centrifugal) forces: the scheme of MuJoCo >= 2.3.3's `implicitfast`, which 2.2.2 does not
+/// have. Like 2.2.2's derivative it keeps a servo's kv while the force is clamped (some newer
+/// MuJoCo versions drop it). With passive forces enabled it matches MuJoCo's Euler integrator
+/// to rounding when all velocity feedback is joint damping (tested; under mjDSBL_PASSIVE it
+/// leaves the damping out of the operator, where 2.2.2's Euler keeps it), and it keeps the
+/// stiff 1 ms velocity servos stable where the explicit terms of Euler do not. A Cholesky
+/// factorisation of rank below nv raises mjWARN_BADQACC and skips the integration.
 ///
 /// Preconditions of the model (checked by the constructor, which throws WorldError): no
 /// activation states (na = 0), every actuator a joint transmission with no dynamics, a fixed
-/// gain and an affine or no bias; no tendons; no fluid forces (density and viscosity 0).
-/// step() allocates nothing.
+/// gain and an affine or no bias whose velocity term is <= 0; joint damping >= 0; no tendons;
+/// no fluid forces (density and viscosity 0). step2() and integrate() must get the model given
+/// to the constructor, and allocate nothing.
 class ImplicitFastStep {
  public:
   /// Checks the model and allocates the step's buffers; throws WorldError naming the first

@@ -7,11 +7,11 @@ namespace rcmsim::sim {
 enum class Integrator {
   /// rcmsim's velocity-implicit step (ImplicitFastStep): implicit in the joint damping and the
   /// velocity servos' kv, explicit in the Coriolis/centrifugal forces, which the arm's drive
-  /// cancels anyway (qfrc_applied = qfrc_bias). The same scheme as MuJoCo >= 2.3.3's
+  /// cancels anyway (qfrc_applied = qfrc_bias). The scheme of MuJoCo >= 2.3.3's
   /// `implicitfast`, which MuJoCo 2.2.2 lacks. The default.
   kImplicitFast,
   /// MuJoCo 2.2.2's own `implicit` integrator (mj_step2): also differentiates the RNE forces,
-  /// about 2.5x the cost per step on the rcmsim world.
+  /// about 2.4x the cost per step of a default run (BM_PhysicsStep_Bare*).
   kImplicit,
 };
 
