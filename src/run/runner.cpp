@@ -255,6 +255,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
     }
   }
   progress.finish();
+  // the CSV's last rows are formatted and flushed by its writer thread: part of the run's time
+  if (csv) csv->finish();
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   m.control_steps = k + 1;
   m.sim_time_s = t;
@@ -262,7 +264,6 @@ RunMetrics Runner::run(const RunOptions& opt) {
   m.completed = m.abort_reason.empty();
   if (!m.completed) m.end_reason = "abort";
   evaluateExpect(s.expect, m);
-  if (csv) csv->finish();
   return m;
 }
 

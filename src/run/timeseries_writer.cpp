@@ -65,6 +65,7 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path)
 TimeseriesWriter::~TimeseriesWriter() { stopThread(); }
 
 void TimeseriesWriter::write(const TimeseriesRow& row) {
+  if (finished_) throw std::logic_error("TimeseriesWriter::write() after finish()");
   Chunk& c = chunks_[handed_ % kChunks];  // handed_ changes only on this thread
   c.rows[c.n++] = row;
   ++rows_;
@@ -114,6 +115,8 @@ void TimeseriesWriter::stopThread() {
 }
 
 void TimeseriesWriter::finish() {
+  if (finished_) throw std::logic_error("TimeseriesWriter::finish() called twice");
+  finished_ = true;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (chunks_[handed_ % kChunks].n > 0) ++handed_;  // the partial chunk

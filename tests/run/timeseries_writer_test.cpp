@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,8 @@ TEST(TimeseriesWriter, RowsRoundTripExactlyAndAppearOnlyAfterFinish) {
 }
 
 TEST(TimeseriesWriter, ManyChunksArriveCompleteAndInOrder) {
-  // more rows than the chunks in rotation hold, so write() has to wait for the writer thread
+  // more rows than the chunks in rotation hold: every slot is reused several times (and write()
+  // waits whenever the writer thread is all chunks behind)
   const auto dir = scratch("chunks");
   const auto path = (dir / "timeseries.csv").string();
   const int n = TimeseriesWriter::kChunkRows * (TimeseriesWriter::kChunks * 3) + 17;
@@ -98,6 +100,35 @@ TEST(TimeseriesWriter, ManyChunksArriveCompleteAndInOrder) {
   const std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(got.size(), expected.size());
   EXPECT_TRUE(got == expected);  // every row once, in the order written
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TimeseriesWriter, WriteFailureIsReportedAndLeavesNoFile) {
+  // the temporary file is a link to /dev/full: every flush fails with ENOSPC
+  const auto dir = scratch("full");
+  const auto path = (dir / "timeseries.csv").string();
+  std::filesystem::create_symlink("/dev/full", path + ".tmp");
+  {
+    TimeseriesWriter w(path);
+    TimeseriesRow r;
+    for (int k = 0; k < 5000; ++k) {
+      r.t_s = 0.001 * k;
+      w.write(r);
+    }
+    EXPECT_THROW(w.finish(), std::runtime_error);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TimeseriesWriter, UseAfterFinishIsALogicError) {
+  const auto dir = scratch("after");
+  const auto path = (dir / "timeseries.csv").string();
+  TimeseriesWriter w(path);
+  w.write(TimeseriesRow{});
+  w.finish();
+  EXPECT_THROW(w.write(TimeseriesRow{}), std::logic_error);
+  EXPECT_THROW(w.finish(), std::logic_error);
   std::filesystem::remove_all(dir);
 }
 

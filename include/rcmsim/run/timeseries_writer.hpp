@@ -53,10 +53,11 @@ class TimeseriesWriter {
   TimeseriesWriter(const TimeseriesWriter&) = delete;
   TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
 
-  /// Appends one row (copied; formatted and written later, in order).
+  /// Appends one row (copied; formatted and written later, in order); throws std::logic_error
+  /// after finish().
   void write(const TimeseriesRow& row);
   /// Writes the remaining rows, stops the thread, flushes and renames into place; throws
-  /// std::runtime_error when a write failed.
+  /// std::runtime_error when a write failed, std::logic_error when called twice.
   void finish();
   /// Number of rows appended.
   long long rows() const { return rows_; }
@@ -78,6 +79,7 @@ class TimeseriesWriter {
   AtomicFile file_;
   std::unique_ptr<Chunk[]> chunks_;
   long long rows_{0};
+  bool finished_{false};  // finish() was called (owner thread only)
   // shared with the writer thread, under mutex_: chunks handed over and chunks written (chunk
   // k lives in slot k % kChunks)
   std::mutex mutex_;
