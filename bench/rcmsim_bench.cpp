@@ -181,7 +181,7 @@ BENCHMARK(BM_PhysicsStep_Keyframe_MuJoCoImplicit);
 // csv:1); the counters come from the runner's own timing of its loop
 void headlessRun(benchmark::State& state, scenario::PhysicsIntegrator integrator) {
   const scenario::Scenario s = defaultScenario(integrator);
-  double sim_time = 0.0, wall_time = 0.0;
+  double sim_time = 0.0, wall_time = 0.0, plant_time = 0.0;
   long long steps = 0;
   for (auto _ : state) {
     run::Runner runner(s, kModels);
@@ -190,8 +190,12 @@ void headlessRun(benchmark::State& state, scenario::PhysicsIntegrator integrator
     const run::RunMetrics m = runner.run(opt);
     sim_time += m.sim_time_s;
     wall_time += m.wall_time_s;
+    plant_time += m.plant_wall_time_s;
     steps += m.control_steps;
   }
+  // the runner's cost over the physics of the same run, timed inside it (immune to the machine's
+  // speed drifting between this benchmark and BM_PhysicsStep_Bare)
+  state.counters["loop_over_plant"] = plant_time > 0 ? wall_time / plant_time : 0.0;
   state.counters["realtime_factor"] = wall_time > 0 ? sim_time / wall_time : 0.0;
   state.counters["wall_s_per_sim_s"] = sim_time > 0 ? wall_time / sim_time : 0.0;
   state.counters["us_per_control_step"] = steps > 0 ? 1e6 * wall_time / static_cast<double>(steps) : 0.0;

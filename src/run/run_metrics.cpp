@@ -66,6 +66,7 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("sim_time_s").value(m.sim_time_s);
   w.key("wall_time_s").value(m.wall_time_s);
   w.key("realtime_factor").value(m.realtimeFactor());
+  w.key("plant_wall_time_s").value(m.plant_wall_time_s);
   w.key("control_steps").value(m.control_steps);
   w.key("approach").beginObject();
   w.key("duration_s").value(m.approach_duration_s);
@@ -102,10 +103,12 @@ std::string metricsToJson(const RunMetrics& m) {
 std::string metricsSummary(const RunMetrics& m) {
   char buf[1024];
   std::string s;
-  std::snprintf(buf, sizeof buf, "%s (%s, %s): %s after %.3f s sim, %.3f s wall (%.1fx real time)\n",
+  std::snprintf(buf, sizeof buf,
+                "%s (%s, %s): %s after %.3f s sim, %.3f s wall (%.1fx real time; plant %.0f %%)\n",
                 m.scenario.c_str(), m.mode.c_str(), m.integration.c_str(),
                 m.completed ? m.end_reason.c_str() : ("ABORTED: " + m.abort_reason).c_str(),
-                m.sim_time_s, m.wall_time_s, m.realtimeFactor());
+                m.sim_time_s, m.wall_time_s, m.realtimeFactor(),
+                m.wall_time_s > 0.0 ? 100.0 * m.plant_wall_time_s / m.wall_time_s : 0.0);
   s += buf;
   std::snprintf(buf, sizeof buf, "  approach : %.3f s, final tip-to-incision %.3g m\n",
                 m.approach_duration_s, m.approach_final_tip_to_incision_m);

@@ -154,6 +154,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   double t_insertion_start = 0.0;
   m.end_reason = "duration";
 
+  std::chrono::steady_clock::duration plant_time{0};
   const auto wall_start = std::chrono::steady_clock::now();
   long long k = 0;
   double t = 0.0;
@@ -235,7 +236,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
     }
     if (k >= last_step) break;
 
-    // the plant moves by one period
+    // the plant moves by one period (timed: the physics share of the loop)
+    const auto plant_start = std::chrono::steady_clock::now();
     if (dynamic) {
       const sim::StepStatus st = dynamic_->step(res.qd_cmd);
       if (st == sim::StepStatus::kWarning) {
@@ -248,6 +250,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
                            ? "kinematic plant: inverse kinematics did not converge"
                            : "kinematic plant: non-finite joint command";
     }
+    plant_time += std::chrono::steady_clock::now() - plant_start;
     if (!m.abort_reason.empty()) {
       t = static_cast<double>(k + 1) * period;
       ++k;
@@ -258,6 +261,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   // the CSV's last rows are formatted and flushed by its writer thread: part of the run's time
   if (csv) csv->finish();
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.plant_wall_time_s = std::chrono::duration<double>(plant_time).count();
   m.control_steps = k + 1;
   m.sim_time_s = t;
   m.insertion_duration_s = in_insertion ? t - t_insertion_start : 0.0;

@@ -19,7 +19,7 @@ std::string withoutWallClock(const std::string& json) {
   while (pos < json.size()) {
     const auto eol = json.find('\n', pos);
     const std::string line = json.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos + 1);
-    if (line.find("\"wall_time_s\"") == std::string::npos && line.find("\"realtime_factor\"") == std::string::npos) {
+    if (line.find("wall_time_s\"") == std::string::npos && line.find("\"realtime_factor\"") == std::string::npos) {
       out += line;
     }
     if (eol == std::string::npos) break;

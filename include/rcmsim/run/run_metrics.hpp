@@ -22,6 +22,7 @@ struct RunMetrics {
   std::string end_reason;           ///< "path_end", "duration", "abort"
   double sim_time_s{0.0};           ///< s, simulated time at the end
   double wall_time_s{0.0};          ///< s, wall-clock time of the control loop
+  double plant_wall_time_s{0.0};    ///< s, of which inside the plant's step() (the physics)
   long long control_steps{0};       ///< control steps executed
 
   double approach_duration_s{0.0};        ///< s, time spent in the approach phase
