@@ -44,8 +44,7 @@ ImplicitFastStep::ImplicitFastStep(const mjModel* m) : nv_(m->nv) {
   for (int i = 0; i < m->nv; ++i) {
     if (m->dof_damping[i] < 0.0) unsupported("negative joint damping (dof " + std::to_string(i) + ")");
   }
-  H_.assign(static_cast<size_t>(nv_) * nv_, 0.0);
-  f_.assign(nv_, 0.0);
+  H_.assign(static_cast<size_t>(m->nM), 0.0);
   qacc_.assign(nv_, 0.0);
 }
 
@@ -63,11 +62,14 @@ void ImplicitFastStep::integrate(const mjModel* m, mjData* d) {
   assert(m->nv == nv_ && "ImplicitFastStep used with another model than its constructor's");
   const int nv = nv_;
   const mjtNum h = m->opt.timestep;
+  const int* madr = m->dof_Madr;
+  const int* parent = m->dof_parentid;
   mjtNum* H = H_.data();
-  // H = M + h B, B the derivative of the damping and servo forces with respect to -qvel
-  mj_fullM(m, H, d->qM);
+  // H = M + h B in MuJoCo's sparse layout of qM (row i: M(i,i), then M(i,j) for the ancestors
+  // j of dof i, nearest first); B is diagonal: joint damping and the servos' kv
+  mju_copy(H, d->qM, m->nM);
   if (!(m->opt.disableflags & mjDSBL_PASSIVE)) {
-    for (int i = 0; i < nv; ++i) H[i * nv + i] += h * m->dof_damping[i];
+    for (int i = 0; i < nv; ++i) H[madr[i]] += h * m->dof_damping[i];
   }
   if (!(m->opt.disableflags & mjDSBL_ACTUATION)) {
     for (int a = 0; a < m->nu; ++a) {
@@ -78,19 +80,43 @@ void ImplicitFastStep::integrate(const mjModel* m, mjData* d) {
       const int v = m->jnt_dofadr[m->actuator_trnid[2 * a]];
       const mjtNum gear = m->actuator_gear[6 * a];
       // force = gain ctrl + b0 + b1 length + b2 velocity, velocity = gear qvel[v]
-      H[v * nv + v] -= h * gear * gear * m->actuator_biasprm[mjNBIAS * a + 2];
+      H[madr[v]] -= h * gear * gear * m->actuator_biasprm[mjNBIAS * a + 2];
     }
   }
-  // M is positive definite and B >= 0 (checked by the constructor): a rank below nv means a
-  // degenerate inertia; report it as MuJoCo reports a bad acceleration, and do not integrate
-  if (mju_cholFactor(H, nv, mjMINVAL) < nv) {
-    mj_warning(d, mjWARN_BADQACC, 0);
-    return;
+  // H = L^T D L along the kinematic tree (the factorisation mj_factorM applies to qM): for
+  // k from the leaves up, eliminate M(k,i) for every ancestor i of k. Row k's entries from
+  // M(k,i) on are the ancestors of i, in the same order as row i's own entries.
+  for (int k = nv - 1; k >= 0; --k) {
+    const int kk = madr[k];
+    // M is positive definite and B >= 0 (checked by the constructor): a pivot this small
+    // means a degenerate inertia; report it as MuJoCo reports a bad acceleration
+    if (!(H[kk] > mjMINVAL)) {
+      mj_warning(d, mjWARN_BADQACC, 0);
+      return;
+    }
+    int ki = kk + 1;
+    for (int i = parent[k]; i >= 0; i = parent[i], ++ki) {
+      const mjtNum l = H[ki] / H[kk];
+      const int row_i = madr[i];
+      const int n_i = (i + 1 < nv ? madr[i + 1] : m->nM) - row_i;
+      for (int j = 0; j < n_i; ++j) H[row_i + j] -= l * H[ki + j];
+      H[ki] = l;
+    }
   }
-  for (int i = 0; i < nv; ++i) f_[i] = d->qfrc_smooth[i] + d->qfrc_constraint[i];
-  mju_cholSolve(qacc_.data(), H, f_.data(), nv);
+  // qacc = (L^T D L)^-1 (qfrc_smooth + qfrc_constraint)
+  mjtNum* x = qacc_.data();
+  for (int i = 0; i < nv; ++i) x[i] = d->qfrc_smooth[i] + d->qfrc_constraint[i];
+  for (int i = nv - 1; i >= 0; --i) {  // x = L^-T x
+    int adr = madr[i] + 1;
+    for (int j = parent[i]; j >= 0; j = parent[j]) x[j] -= H[adr++] * x[i];
+  }
+  for (int i = 0; i < nv; ++i) x[i] /= H[madr[i]];  // x = D^-1 x
+  for (int i = 0; i < nv; ++i) {  // x = L^-1 x
+    int adr = madr[i] + 1;
+    for (int j = parent[i]; j >= 0; j = parent[j]) x[i] -= H[adr++] * x[j];
+  }
   // semi-implicit Euler: velocities first, positions with the new velocities
-  for (int i = 0; i < nv; ++i) d->qvel[i] += h * qacc_[i];
+  for (int i = 0; i < nv; ++i) d->qvel[i] += h * x[i];
   mj_integratePos(m, d->qpos, d->qvel, h);
   d->time += h;
   // qacc_warmstart: mj_fwdConstraint stored it already (MuJoCo 2.2.2's Euler adds nothing)

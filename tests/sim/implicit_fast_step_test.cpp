@@ -84,6 +84,79 @@ TEST_F(ImplicitFastStepTest, EqualsMuJoCoEulerWhenAllVelocityFeedbackIsJointDamp
   EXPECT_DOUBLE_EQ(ref->time, ours->time);
 }
 
+// the sparse factorisation on a tree that branches (two limbs on one hinged torso, a ball-free
+// mix of hinges and slides, 7 dofs with rows of 1 to 4 entries) and on a second free-standing
+// chain, with velocity servos: the same trajectory as MuJoCo's Euler on the servos split into
+// motors and joint damping
+TEST_F(ImplicitFastStepTest, EqualsMuJoCoEulerOnABranchingTree) {
+  auto tree = [](bool split) {
+    const std::string a = split ? R"(<general joint="%J" gainprm="20"/>)"
+                                : R"(<velocity joint="%J" kv="20"/>)";
+    std::string acts;
+    for (const char* j : {"t", "l1", "r2"}) {
+      std::string x = a;
+      x.replace(x.find("%J"), 2, j);
+      acts += x;
+    }
+    auto damp = [&](const char* j, double d) {
+      const bool servo = std::string(j) == "t" || std::string(j) == "l1" || std::string(j) == "r2";
+      return std::to_string(d + (split && servo ? 20.0 : 0.0));
+    };
+    return R"(<mujoco>
+  <option timestep="0.002" integrator="Euler" gravity="0 0 -9.81"/>
+  <worldbody>
+    <geom type="plane" size="2 2 0.1"/>
+    <body pos="0 0 0.6">
+      <joint name="t" type="hinge" axis="0 0 1" damping=")" + damp("t", 0.3) + R"("/>
+      <geom type="box" size="0.1 0.05 0.05"/>
+      <body pos="0.1 0 0">
+        <joint name="l1" type="hinge" axis="0 1 0" damping=")" + damp("l1", 0.2) + R"("/>
+        <geom type="capsule" fromto="0 0 0 0.25 0 0" size="0.02"/>
+        <body pos="0.25 0 0">
+          <joint name="l2" type="slide" axis="1 0 0" damping=")" + damp("l2", 2.0) + R"(" stiffness="40"/>
+          <geom type="sphere" size="0.04"/>
+        </body>
+      </body>
+      <body pos="-0.1 0 0">
+        <joint name="r1" type="hinge" axis="0 1 0" damping=")" + damp("r1", 0.1) + R"("/>
+        <geom type="capsule" fromto="0 0 0 -0.25 0 0" size="0.02"/>
+        <body pos="-0.25 0 0">
+          <joint name="r2" type="hinge" axis="1 0 0" damping=")" + damp("r2", 0.05) + R"("/>
+          <geom type="capsule" fromto="0 0 0 0 0 -0.2" size="0.02"/>
+        </body>
+      </body>
+    </body>
+    <body pos="1 0 0.3">
+      <joint name="c1" type="slide" axis="0 0 1" damping=")" + damp("c1", 1.0) + R"(" stiffness="30"/>
+      <geom type="sphere" size="0.05"/>
+      <body pos="0 0 0.1">
+        <joint name="c2" type="hinge" axis="1 0 0" damping=")" + damp("c2", 0.1) + R"("/>
+        <geom type="capsule" fromto="0 0 0 0 0.2 0" size="0.02"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>)" + acts + R"(</actuator>
+</mujoco>)";
+  };
+  MjModelPtr ms = loadModelFromString(tree(false), "tree_servo.xml");
+  MjModelPtr mp = loadModelFromString(tree(true), "tree_split.xml");
+  ASSERT_EQ(ms->nv, 7);
+  MjDataPtr ours = makeData(ms.get()), ref = makeData(mp.get());
+  ImplicitFastStep step(ms.get());
+  double worst_q = 0.0;
+  for (int s = 0; s < 1000; ++s) {
+    setCtrl(ours.get(), ms->nu, s);
+    setCtrl(ref.get(), mp->nu, s);
+    mj_step1(ms.get(), ours.get());
+    step.step2(ms.get(), ours.get());
+    mj_step(mp.get(), ref.get());
+    worst_q = std::max(worst_q, maxAbsDiff(ref->qpos, ours->qpos, ms->nq));
+  }
+  std::printf("  2 s on a branching tree: max |dq| %.3g\n", worst_q);
+  EXPECT_LT(worst_q, 1e-9);
+  EXPECT_GT(std::abs(ours->qpos[0]), 1e-2);  // the torso did turn
+}
+
 // a velocity servo's kv enters exactly like joint damping: the servo stepped by ImplicitFastStep
 // equals MuJoCo Euler on the same servo split into a pure-gain motor and extra joint damping
 // (gear^2 kv), the same continuous dynamics with every velocity term in the damping

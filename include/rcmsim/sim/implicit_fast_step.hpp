@@ -15,7 +15,8 @@ namespace rcmsim::sim {
 ///
 ///     (M + h B) qacc = qfrc_smooth + qfrc_constraint
 ///
-/// by a dense Cholesky factorisation and advances qvel += h qacc, qpos by mj_integratePos with
+/// by a sparse L^T D L factorisation along the kinematic tree (qM's layout, as mj_factorM
+/// does for M) and advances qvel += h qacc, qpos by mj_integratePos with
 /// the new qvel, time += h (semi-implicit Euler). The constraint solver's warm start is what
 /// mj_fwdConstraint saved, as with MuJoCo 2.2.2's Euler.
 ///
@@ -25,8 +26,8 @@ namespace rcmsim::sim {
 /// MuJoCo versions drop it). With passive forces enabled it matches MuJoCo's Euler integrator
 /// to rounding when all velocity feedback is joint damping (tested; under mjDSBL_PASSIVE it
 /// leaves the damping out of the operator, where 2.2.2's Euler keeps it), and it keeps the
-/// stiff 1 ms velocity servos stable where the explicit terms of Euler do not. A Cholesky
-/// factorisation of rank below nv raises mjWARN_BADQACC and skips the integration.
+/// stiff 1 ms velocity servos stable where the explicit terms of Euler do not. A pivot at or below
+/// mjMINVAL raises mjWARN_BADQACC and skips the integration.
 ///
 /// Preconditions of the model (checked by the constructor, which throws WorldError): no
 /// activation states (na = 0), every actuator a joint transmission with no dynamics, a fixed
@@ -50,9 +51,8 @@ class ImplicitFastStep {
 
  private:
   int nv_{0};
-  std::vector<mjtNum> H_;     // nv x nv, M + h B, then its Cholesky factor (row-major)
-  std::vector<mjtNum> f_;     // nv, right-hand side
-  std::vector<mjtNum> qacc_;  // nv, implicit acceleration
+  std::vector<mjtNum> H_;     // nM, M + h B in qM's sparse layout, then its L^T D L factor
+  std::vector<mjtNum> qacc_;  // nv, right-hand side, then the implicit acceleration
 };
 
 }  // namespace rcmsim::sim
