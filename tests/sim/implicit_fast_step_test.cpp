@@ -54,6 +54,29 @@ void setCtrl(mjData* d, int nu, int step) {
   for (int a = 0; a < nu; ++a) d->ctrl[a] = 0.8 * std::sin(0.01 * step * (a + 1));
 }
 
+// steps `servo` with ImplicitFastStep and `split` (the same model with each servo's kv moved
+// into joint damping) with MuJoCo's own step, 1000 steps of the same controls; returns the
+// largest qpos gap and ours' final qpos[0]
+struct SplitComparison {
+  double worst_q{0.0};
+  double q0_end{0.0};
+};
+SplitComparison compareWithSplitEuler(const mjModel* servo, const mjModel* split) {
+  MjDataPtr ours = makeData(servo), ref = makeData(split);
+  ImplicitFastStep step(servo);
+  SplitComparison c;
+  for (int s = 0; s < 1000; ++s) {
+    setCtrl(ours.get(), servo->nu, s);
+    setCtrl(ref.get(), split->nu, s);
+    mj_step1(servo, ours.get());
+    step.step2(servo, ours.get());
+    mj_step(split, ref.get());
+    c.worst_q = std::max(c.worst_q, maxAbsDiff(ref->qpos, ours->qpos, servo->nq));
+  }
+  c.q0_end = ours->qpos[0];
+  return c;
+}
+
 class ImplicitFastStepTest : public test::MujocoTest {};
 
 // with no velocity actuators, the step solves MuJoCo Euler's equation (M + h diag(damping))
@@ -141,20 +164,11 @@ TEST_F(ImplicitFastStepTest, EqualsMuJoCoEulerOnABranchingTree) {
   MjModelPtr ms = loadModelFromString(tree(false), "tree_servo.xml");
   MjModelPtr mp = loadModelFromString(tree(true), "tree_split.xml");
   ASSERT_EQ(ms->nv, 7);
-  MjDataPtr ours = makeData(ms.get()), ref = makeData(mp.get());
-  ImplicitFastStep step(ms.get());
-  double worst_q = 0.0;
-  for (int s = 0; s < 1000; ++s) {
-    setCtrl(ours.get(), ms->nu, s);
-    setCtrl(ref.get(), mp->nu, s);
-    mj_step1(ms.get(), ours.get());
-    step.step2(ms.get(), ours.get());
-    mj_step(mp.get(), ref.get());
-    worst_q = std::max(worst_q, maxAbsDiff(ref->qpos, ours->qpos, ms->nq));
-  }
+  const SplitComparison c = compareWithSplitEuler(ms.get(), mp.get());
+  const double worst_q = c.worst_q;
   std::printf("  2 s on a branching tree: max |dq| %.3g\n", worst_q);
   EXPECT_LT(worst_q, 1e-9);
-  EXPECT_GT(std::abs(ours->qpos[0]), 1e-2);  // the torso did turn
+  EXPECT_GT(std::abs(c.q0_end), 1e-2);  // the torso did turn
 }
 
 // a velocity servo's kv enters exactly like joint damping: the servo stepped by ImplicitFastStep
@@ -170,21 +184,12 @@ TEST_F(ImplicitFastStepTest, ServoGainIsIntegratedLikeJointDamping) {
               0.5 + gear1 * gear1 * kv1, 0.2 + kv2);
   MjModelPtr ms = loadModelFromString(servo, "servo_arm.xml");
   MjModelPtr mp = loadModelFromString(split, "split_arm.xml");
-  MjDataPtr ours = makeData(ms.get()), ref = makeData(mp.get());
-  ImplicitFastStep step(ms.get());
-  double worst_q = 0.0;
-  for (int s = 0; s < 1000; ++s) {
-    setCtrl(ours.get(), ms->nu, s);
-    setCtrl(ref.get(), mp->nu, s);
-    mj_step1(ms.get(), ours.get());
-    step.step2(ms.get(), ours.get());
-    mj_step(mp.get(), ref.get());
-    worst_q = std::max(worst_q, maxAbsDiff(ref->qpos, ours->qpos, ms->nq));
-  }
+  const SplitComparison c = compareWithSplitEuler(ms.get(), mp.get());
+  const double worst_q = c.worst_q;
   std::printf("  2 s: max |dq| %.3g rad/m\n", worst_q);
   EXPECT_LT(worst_q, 1e-9);
   // and the servo does move the arm: the comparison is not between two resting arms
-  EXPECT_GT(std::abs(ours->qpos[0]), 1e-2);
+  EXPECT_GT(std::abs(c.q0_end), 1e-2);
 }
 
 // the stiff 1 ms servos of the rcmsim world (joint 7: h kv / I = 0.001 * 300 / ~0.1 = ~3):
