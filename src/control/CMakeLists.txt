@@ -3,4 +3,5 @@ rcmsim_library(NAME control
   SOURCES arm_model.cpp kinematics.cpp path_fillet.cpp trocar_frame.cpp se3.cpp rcm_metrics.cpp controller_config.cpp
           alignment_task.cpp approach_task.cpp insertion_task.cpp path.cpp path_follower.cpp
           joint_mapping.cpp kinematic_plant.cpp control_stack.cpp
+          command_limits.cpp rate_limiter.cpp command_monitor.cpp speed_scaling.cpp corner_plan.cpp
   PUBLIC_LIBS Eigen3::Eigen)

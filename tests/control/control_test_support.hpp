@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <iostream>
 #include <random>
 #include <vector>
 
 #include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/control/command_limits.hpp"
 #include "rcmsim/description/urdf_loader.hpp"
 
 namespace rcmsim::control::test {
@@ -61,6 +63,38 @@ inline Eigen::Vector3d randomUnit(std::mt19937& rng) {
     v = randomVector(rng);
   } while (v.norm() < 0.1);
   return v.normalized();
+}
+
+/// Franka's published Panda limits: the URDF's velocity limits, acceleration, jerk.
+inline CommandLimits pandaLimits() {
+  CommandLimits l;
+  l.velocity << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61;
+  l.acceleration << 15, 7.5, 10, 12.5, 15, 20, 20;
+  l.jerk << 7500, 3750, 5000, 6250, 7500, 10000, 10000;
+  return l;
+}
+
+/// Largest |value| / limit of a command sequence at period dt.
+struct CommandRatioMax {
+  double v{0}, a{0}, j{0};
+};
+
+/// The ratios by finite differences from rest (the command and acceleration before the first
+/// step are zero), computed here independently of the library's limiter and monitor.
+inline CommandRatioMax commandRatios(const std::vector<JointVector>& qd, const CommandLimits& l,
+                                     double dt) {
+  CommandRatioMax r;
+  JointVector prev = JointVector::Zero(), a_prev = JointVector::Zero();
+  for (const JointVector& x : qd) {
+    const JointVector a = (x - prev) / dt;
+    const JointVector j = (a - a_prev) / dt;
+    r.v = std::max(r.v, (x.array().abs() / l.velocity.array()).maxCoeff());
+    r.a = std::max(r.a, (a.array().abs() / l.acceleration.array()).maxCoeff());
+    r.j = std::max(r.j, (j.array().abs() / l.jerk.array()).maxCoeff());
+    prev = x;
+    a_prev = a;
+  }
+  return r;
 }
 
 }  // namespace rcmsim::control::test

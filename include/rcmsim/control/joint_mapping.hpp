@@ -43,6 +43,28 @@ struct JointMappingResult {
 /// LDLT it needs anyway; the bound is tight when sigma_min is well below the other singular
 /// values, i.e. near a singularity. Only when the bound is below sigma_thr^2 does it compute the
 /// eigenvalues of J J^T exactly.
+/// The damped pseudo-inverse J^# of one flange Jacobian and the self-motion of one q, factored
+/// once so that several twists can be mapped with it (the controller maps the fixed part of its
+/// twist and the part it time-scales separately). No allocation.
+class DampedInverse {
+ public:
+  /// Factors J_E (see JointMapping) and computes the self-motion (I - J^# J) qd0 at q.
+  JointMappingResult factor(const ArmModel& model, const ArmJacobian& J_E, const JointVector& q,
+                            const JointMappingSettings& settings);
+  /// qd = J^# tau (rad/s), no self-motion, no scaling.
+  void apply(const Twist& tau_E, JointVector& qd) const { qd.noalias() = J_pinv_ * tau_E; }
+  /// The self-motion (I - J^# J) qd0 (rad/s) of the last factor().
+  const JointVector& selfMotion() const { return qd_null_; }
+
+ private:
+  Eigen::Matrix<double, kArmDof, 6> J_pinv_{Eigen::Matrix<double, kArmDof, 6>::Zero()};
+  JointVector qd_null_{JointVector::Zero()};
+};
+
+/// Returns the uniform scale s = min(1, min_i qd_max,i / |qd_i|) that brings qd within the arm's
+/// velocity limits.
+double uniformVelocityScale(const ArmModel& model, const JointVector& qd);
+
 class JointMapping {
  public:
   /// Fills qd (rad/s) from the flange Jacobian J_E, the twist tau_E, the joint positions q (rad)

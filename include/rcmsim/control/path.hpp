@@ -43,6 +43,8 @@ class Path {
   std::size_t segmentCount() const { return points_.size() - 1; }
   /// Returns point k (m, world).
   const Eigen::Vector3d& point(std::size_t k) const { return points_[k]; }
+  /// Returns the unit tangent of segment k (M_k -> M_k+1).
+  const Eigen::Vector3d& tangent(std::size_t k) const { return tangent_[k]; }
   /// Returns the total arc length (m).
   double length() const { return s_.back(); }
   /// Returns the arc length (m) of point k from the start.

@@ -1,0 +1,53 @@
+#include "rcmsim/control/command_limits.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace rcmsim::control {
+namespace {
+
+void checkPositive(const char* field, const JointVector& v, const char* unit) {
+  for (int i = 0; i < kArmDof; ++i) {
+    if (!std::isfinite(v[i]) || !(v[i] > 0.0)) {
+      std::ostringstream os;
+      os << "limits." << field << "[" << i << "]: " << v[i] << " must be > 0 " << unit;
+      throw std::invalid_argument(os.str());
+    }
+  }
+}
+
+}  // namespace
+
+void CommandLimits::validate() const {
+  checkPositive("velocity", velocity, "rad/s");
+  checkPositive("acceleration", acceleration, "rad/s^2");
+  checkPositive("jerk", jerk, "rad/s^3");
+}
+
+CommandLimits commandLimitsFor(const ArmModel& arm, const JointVector& acceleration,
+                               const JointVector& jerk) {
+  CommandLimits l;
+  l.velocity = arm.velocityLimits();
+  l.acceleration = acceleration;
+  l.jerk = jerk;
+  return l;
+}
+
+double brakingRate(double distance, double decel, double dt) {
+  if (!(distance > 0.0)) return 0.0;
+  if (!std::isfinite(decel)) return distance / dt;
+  return decel * (std::sqrt(dt * dt + 2.0 * distance / decel) - dt);
+}
+
+const char* toString(LimitMode mode) {
+  switch (mode) {
+    case LimitMode::Enforce:
+      return "enforce";
+    case LimitMode::Report:
+      return "report";
+  }
+  return "unknown";
+}
+
+}  // namespace rcmsim::control
