@@ -1,5 +1,6 @@
 #include "rcmsim/control/control_stack.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,7 +36,7 @@ const char* toString(ControlStatus status) {
 ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path,
                            const Eigen::Vector3d& p_WR, const ControllerConfig& config)
     : arm_(arm), tool_(tool), path_(std::move(path)), p_WR_(p_WR), config_(config),
-      follower_(path_) {
+      follower_(path_), limiter_(config.limits, config.period), corner_(path_) {
   arm_.validate();
   tool_.validate();
   config_.validate();
@@ -51,6 +52,9 @@ ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path
 void ControlStack::reset() {
   phase_ = Phase::Approach;
   follower_.reset();
+  limiter_.reset();
+  scaling_.reset();
+  corner_.reset();
 }
 
 void ControlStack::hold(ControlStatus status, ControlStepResult& out) {
@@ -60,6 +64,122 @@ void ControlStack::hold(ControlStatus status, ControlStepResult& out) {
   out.velocity_scale = 1.0;
   out.damping = 0.0;
   out.status = status;
+  out.limited = false;
+  out.speed_scale = enforce() ? 0.0 : 1.0;
+  if (enforce()) {
+    // the secondary task restarts from rest; the net brings the arm to a stop within the limits
+    scaling_.reset();
+    out.limited = limiter_.limit(out.qd_cmd, out.qd_cmd);
+  }
+}
+
+bool ControlStack::brake(ControlStepResult& out) {
+  out.twist_E.setZero();
+  out.v_t_W.setZero();
+  out.speed_scale = 0.0;
+  out.qd_cmd.setZero();
+  out.limited = limiter_.limit(out.qd_cmd, out.qd_cmd);
+  return out.limited;
+}
+
+ScaleRateBounds ControlStack::secondaryRateBounds(const JointVector& g) const {
+  ScaleRateBounds rb = scaleRateBounds(g, config_.limits, config_.limit_margin);
+  // the path's speed changes no faster than the RCM loop corrects: from rest to full speed in
+  // no less than speed_ramp_time_constants alignment time constants (1/lambda)
+  if (phase_ != Phase::Approach) {
+    rb.rate = std::min(rb.rate, config_.lambda / config_.speed_ramp_time_constants);
+  }
+  return rb;
+}
+
+double ControlStack::cornerTarget(const PathProjection& pr, const JointVector& g, double& w_next) {
+  const CommandLimits& lim = config_.limits;
+  const double m = config_.limit_margin;
+  const double dt = config_.period;
+  const double v = config_.v_tissue;
+  const ScaleRateBounds rb = secondaryRateBounds(g);
+  w_next = 0.0;
+  if (!std::isfinite(rb.rate)) return 1.0;
+  const double sigma = scaling_.sigma();
+  // distance covered while the braking itself ramps up at the jerk bound
+  const double lag = sigma * v * (std::isfinite(rb.accel) ? rb.rate / rb.accel : 0.0);
+  // the plan brakes at half the rate the tracker may use, so that the tracker can catch up
+  // with the profile it follows
+  const double r_plan = 0.5 * rb.rate;
+  const double horizon = v / (2.0 * r_plan) + lag;  // from full speed to rest
+  // u (s) of a jump dg of the scaled joint velocities (docs: CornerPlan)
+  auto spreadTime = [&](const JointVector& dg) {
+    double u = 0.0;
+    for (int i = 0; i < kArmDof; ++i) {
+      const double d = std::abs(dg[i]);
+      u = std::max(u, d / (m * lim.acceleration[i]));
+      u = std::max(u, d / (m * lim.jerk[i] * dt));
+    }
+    return u;
+  };
+  double target = 1.0;
+  // inside an open window: keep the speed the window was opened with
+  if (corner_.windowVertex() != CornerPlan::kNone) target = std::min(target, sigma);
+  const std::size_t n = path_.size();
+  const double end_s = path_.length() - config_.path_end_tolerance;
+  JointVector g_prev = M_W_ * (v * path_.tangent(pr.segment));
+  constexpr int kMaxVertices = 32;
+  int count = 0;
+  for (std::size_t j = pr.segment + 1; j < n && count < kMaxVertices; ++j, ++count) {
+    double D, sigma_c;
+    if (j + 1 == n) {
+      // the path's end: the tangential command drops to zero in one step
+      const double u = spreadTime(g_prev);
+      sigma_c = u > dt ? dt / u : 1.0;
+      D = end_s - pr.s;
+      if (j == pr.segment + 1) w_next = 0.0;
+    } else {
+      const Eigen::Vector3d& K1 = path_.tangent(j - 1);
+      const Eigen::Vector3d& K2 = path_.tangent(j);
+      const JointVector g_next = M_W_ * (v * K2);
+      const double u = spreadTime(g_next - g_prev);
+      sigma_c = CornerPlan::cornerScale(u, v, (K2 - K1).norm(), config_.corner_tolerance,
+                                        corner_.maxWindow(j));
+      D = path_.arcLengthAt(j) - pr.s - CornerPlan::windowHalfLength(sigma_c, u, v);
+      // the window is sized for the planned speed; arriving faster, the LP bound slows the tip
+      if (j == pr.segment + 1) w_next = CornerPlan::windowHalfLength(sigma_c, u, v);
+      g_prev = g_next;
+    }
+    target = std::min(target, CornerPlan::brakingTarget(sigma_c, D - lag, r_plan, v));
+    if (D - lag > horizon) break;
+  }
+  return target;
+}
+
+void ControlStack::limitedTwist(ControlStepResult& out) const {
+  // the safety net changed the joints one by one: report the twist they make
+  out.twist_E.noalias() = J_E_ * out.qd_cmd;
+}
+
+void ControlStack::commandScaled(const JointVector& f, const JointVector& g, double target,
+                                 ControlStepResult& out) {
+  const double dt = config_.period;
+  const ScaleRateBounds rb = secondaryRateBounds(g);
+  double sigma = scaling_.update(target, rb, dt);
+  // the feedback's own change of f and g: keep the step inside the limits if a sigma can
+  double lo = 0.0, hi = 1.0;
+  scaleInterval(f, g, limiter_.lastCommand(), limiter_.lastAcceleration(), config_.limits, dt,
+                0.9, lo, hi);
+  lo = std::max(lo, 0.0);
+  hi = std::min(hi, 1.0);
+  if (lo <= hi) {
+    const double clamped = std::clamp(sigma, lo, hi);
+    if (clamped != sigma) {
+      sigma = clamped;
+      scaling_.override(sigma, dt);
+    }
+  }
+  out.speed_scale = sigma;
+  out.qd_cmd = f + sigma * g;
+  out.velocity_scale = uniformVelocityScale(arm_, out.qd_cmd);
+  out.qd_cmd *= out.velocity_scale;
+  out.limited = limiter_.limit(out.qd_cmd, out.qd_cmd);
+  if (out.limited) limitedTwist(out);
 }
 
 void ControlStack::step(const JointVector& q, ControlStepResult& out) {
@@ -120,9 +240,16 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   ControlStatus status = ControlStatus::Ok;
   Twist tau2 = Twist::Zero();
   out.v_t_W.setZero();
+  out.limited = false;
+  out.speed_scale = 1.0;
   if (phase_ == Phase::Approach && out.tip_to_incision_m < config_.approach_tolerance) {
     phase_ = Phase::Insertion;
+    scaling_.reset();  // the path starts from rest
   }
+  bool insertion_twist = false;
+  Eigen::Vector3d v_fixed_W = Eigen::Vector3d::Zero();  // beta d, not time-scaled
+  Eigen::Vector3d v_dir_W = Eigen::Vector3d::Zero();    // alpha K, time-scaled by sigma
+  InsertionStatus ins = InsertionStatus::Ok;
   if (phase_ == Phase::Approach) {
     tau2 = ApproachTask::twist(TR_E, config_.approach_gain);
     if (config_.entry_alignment_gain > 0.0) {
@@ -137,37 +264,120 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
       phase_ = Phase::Done;
     } else {
       out.v_t_W = path_out_.v_t_W;
-      const Eigen::Vector3d v_t_E = R_EW * path_out_.v_t_W;
-      InsertionStatus ins = InsertionStatus::Ok;
-      tau2 = InsertionTask::twist(v_t_E, TR_E, ET_E, a_E, config_.min_insertion_depth,
-                                  config_.min_axial_cosine, ins);
-      if (ins == InsertionStatus::TipAtIncision) status = ControlStatus::TipAtIncision;
-      if (ins == InsertionStatus::TipBesideAxis) status = ControlStatus::TipBesideAxis;
-      if (ins == InsertionStatus::NonFinite) status = ControlStatus::NumericalFailure;
+      if (enforce()) {
+        insertion_twist = true;
+        v_fixed_W = config_.beta * path_out_.projection.d_W;
+        v_dir_W = path_out_.alpha * path_out_.projection.K_s;  // turned at vertices below
+      } else {
+        const Eigen::Vector3d v_t_E = R_EW * path_out_.v_t_W;
+        tau2 = InsertionTask::twist(v_t_E, TR_E, ET_E, a_E, config_.min_insertion_depth,
+                                    config_.min_axial_cosine, ins);
+      }
     }
   }
   out.phase = phase_;
   if (phase_ == Phase::Insertion) out.path_progress = path_out_.progress;
   if (phase_ == Phase::Done) out.path_progress = 1.0;
 
-  // eq (34): tau = tau1 + N tau2
-  out.twist_E = align_.tau1;
-  out.twist_E.noalias() += align_.N * tau2;
-  if (!out.twist_E.allFinite()) {
-    hold(ControlStatus::NumericalFailure, out);
+  flangeJacobianFlange(arm_, kin_, J_E_);
+  if (!enforce()) {
+    // the unlimited controller: eq (34) tau = tau1 + N tau2, then the joint mapping
+    if (ins == InsertionStatus::TipAtIncision) status = ControlStatus::TipAtIncision;
+    if (ins == InsertionStatus::TipBesideAxis) status = ControlStatus::TipBesideAxis;
+    if (ins == InsertionStatus::NonFinite) status = ControlStatus::NumericalFailure;
+    out.twist_E = align_.tau1;
+    out.twist_E.noalias() += align_.N * tau2;
+    if (!out.twist_E.allFinite()) {
+      hold(ControlStatus::NumericalFailure, out);
+      return;
+    }
+    const JointMappingResult m = JointMapping::map(arm_, J_E_, out.twist_E, q, mapping_, out.qd_cmd);
+    if (!m.finite) {
+      hold(ControlStatus::NumericalFailure, out);
+      return;
+    }
+    out.velocity_scale = m.scale;
+    out.damping = m.damping;
+    out.twist_E *= m.scale;  // the twist actually commanded
+    out.status = status;
     return;
   }
 
-  // joint mapping
-  flangeJacobianFlange(arm_, kin_, J_E_);
-  const JointMappingResult m = JointMapping::map(arm_, J_E_, out.twist_E, q, mapping_, out.qd_cmd);
+  // enforce: qd = f + sigma g, f the part that is never scaled for the secondary task
+  const JointMappingResult m = inverse_.factor(arm_, J_E_, q, mapping_);
   if (!m.finite) {
     hold(ControlStatus::NumericalFailure, out);
     return;
   }
-  out.velocity_scale = m.scale;
   out.damping = m.damping;
-  out.twist_E *= m.scale;  // the twist actually commanded
+  JointVector f, g;
+  double target = 1.0;
+  Eigen::Matrix<double, 6, 3> NT = Eigen::Matrix<double, 6, 3>::Zero();
+  if (phase_ == Phase::Approach) {
+    // the whole twist, capped in tip and angular speed, ramped from rest by sigma
+    Twist tau = align_.tau1;
+    tau.noalias() += align_.N * tau2;
+    const double w_norm = tau.tail<3>().norm();
+    const double v_tip = (tau.head<3>() + tau.tail<3>().cross(ET_E)).norm();
+    double cap = 1.0;
+    if (v_tip > config_.max_tip_speed) cap = std::min(cap, config_.max_tip_speed / v_tip);
+    if (w_norm > config_.max_tool_angular_speed) {
+      cap = std::min(cap, config_.max_tool_angular_speed / w_norm);
+    }
+    tau *= cap;
+    inverse_.apply(tau, g);
+    g += inverse_.selfMotion();
+    f.setZero();
+    out.twist_E = tau;
+  } else {
+    // Insertion or Done: the alignment and the self-motion are never scaled
+    inverse_.apply(align_.tau1, f);
+    f += inverse_.selfMotion();
+    g.setZero();
+    out.twist_E = align_.tau1;
+    if (insertion_twist) {
+      // M_W: world tip velocity -> joint velocity through the insertion task, N and J#
+      Eigen::Matrix<double, 6, 3> T_E;
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Vector3d e_E = R_EW.col(c);  // world axis c in E
+        T_E.col(c) = InsertionTask::twist(e_E, TR_E, ET_E, a_E, config_.min_insertion_depth,
+                                          config_.min_axial_cosine, ins);
+      }
+      NT.noalias() = align_.N * T_E;  // world tip velocity -> flange twist
+      for (int c = 0; c < 3; ++c) {
+        JointVector col;
+        inverse_.apply(NT.col(c), col);
+        M_W_.col(c) = col;
+      }
+      if (ins == InsertionStatus::TipAtIncision) status = ControlStatus::TipAtIncision;
+      if (ins == InsertionStatus::TipBesideAxis) status = ControlStatus::TipBesideAxis;
+      if (ins == InsertionStatus::NonFinite) status = ControlStatus::NumericalFailure;
+      f.noalias() += M_W_ * v_fixed_W;
+      // the vertices ahead: the speed target and the turn of the tangential velocity
+      double w_next = 0.0;
+      const JointVector g_seg = M_W_ * v_dir_W;
+      target = cornerTarget(path_out_.projection, g_seg, w_next);
+      const Eigen::Vector3d K = corner_.direction(path_out_.projection, w_next);
+      v_dir_W = path_out_.alpha * K;
+      g.noalias() = M_W_ * v_dir_W;
+      out.v_t_W = v_fixed_W + v_dir_W;  // at sigma = 1; scaled below
+    }
+  }
+  if (!f.allFinite() || !g.allFinite() || !out.twist_E.allFinite()) {
+    hold(ControlStatus::NumericalFailure, out);
+    return;
+  }
+  commandScaled(f, g, target, out);
+  if (phase_ == Phase::Approach) {
+    out.twist_E *= out.speed_scale * out.velocity_scale;
+  } else {
+    out.twist_E *= out.velocity_scale;
+  }
+  if (insertion_twist) {
+    corner_.advance(out.speed_scale * out.velocity_scale * path_out_.alpha * config_.period);
+    out.v_t_W = v_fixed_W + out.speed_scale * v_dir_W;
+    out.twist_E.noalias() += out.velocity_scale * (NT * out.v_t_W);
+  }
   out.status = status;
 }
 

@@ -50,6 +50,18 @@ void ControllerConfig::validate() const {
   nonNegative("joint_limit_gain", joint_limit_gain, "1/s");
   if (path_window_segments < 1) fail("path_window_segments", path_window_segments, ">= 1");
   positive("path_jump_distance", path_jump_distance, "m");
+  if (limit_mode != LimitMode::Enforce && limit_mode != LimitMode::Report) {
+    fail("limit_mode", static_cast<double>(static_cast<int>(limit_mode)), "Enforce or Report");
+  }
+  limits.validate();
+  positive("period", period, "s");
+  positive("max_tip_speed", max_tip_speed, "m/s");
+  positive("max_tool_angular_speed", max_tool_angular_speed, "rad/s");
+  positive("corner_tolerance", corner_tolerance, "m");
+  positive("speed_ramp_time_constants", speed_ramp_time_constants, "(time constants 1/lambda)");
+  if (!std::isfinite(limit_margin) || !(limit_margin > 0.0 && limit_margin <= 1.0)) {
+    fail("limit_margin", limit_margin, "in (0, 1]");
+  }
 }
 
 }  // namespace rcmsim::control

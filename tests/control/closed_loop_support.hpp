@@ -99,7 +99,7 @@ inline bool approachDryRun(const ArmModel& arm, const ToolModel& tool, const Eig
   KinematicPlant plant(arm, mode);
   plant.reset(q0);
   KinematicsData kin;
-  for (int k = 0; k < 5000; ++k) {
+  for (int k = 0; k < 50000; ++k) {
     ControlStepResult out;
     stack.step(plant.q(), out);
     if (out.phase != Phase::Approach) {

@@ -32,7 +32,8 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace rcmsim::control {
 namespace {
 
-class AllocationTest : public ::testing::TestWithParam<std::tuple<NullSpaceMethod, PlantMode>> {};
+class AllocationTest
+    : public ::testing::TestWithParam<std::tuple<NullSpaceMethod, PlantMode, LimitMode>> {};
 
 TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
   const ArmModel arm = test::loadArm();
@@ -40,6 +41,7 @@ TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
   const Eigen::Vector3d p_WR = test::defaultIncision();
   ControllerConfig cfg;
   cfg.null_space = std::get<0>(GetParam());
+  cfg.limit_mode = std::get<2>(GetParam());  // Enforce: speed scaling, corner plan, safety net
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));
   ControlStack stack(arm, tool, Path(test::replicationPathPoints(p_WR, a_W)), p_WR, cfg);
@@ -49,7 +51,7 @@ TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
   int phases_seen[3] = {0, 0, 0};
   int steps = 0;
   const long before = g_allocations.load();
-  for (; steps < 1000; ++steps) {
+  for (; steps < 3000; ++steps) {
     stack.step(plant.q(), out);
     ++phases_seen[static_cast<int>(out.phase)];
     if (out.phase == Phase::Done && phases_seen[2] > 5) break;
@@ -75,7 +77,8 @@ TEST(AllocationCounter, CountsAllocations) {
 
 INSTANTIATE_TEST_SUITE_P(Variants, AllocationTest,
                          ::testing::Combine(::testing::Values(NullSpaceMethod::Analytic, NullSpaceMethod::Svd),
-                                            ::testing::Values(PlantMode::Joint, PlantMode::Pose)));
+                                            ::testing::Values(PlantMode::Joint, PlantMode::Pose),
+                                            ::testing::Values(LimitMode::Report, LimitMode::Enforce)));
 
 }  // namespace
 }  // namespace rcmsim::control

@@ -144,6 +144,129 @@ TEST_F(ControlStackTest, SharpCornersAreFollowedToTheEndWithTheArm) {
   EXPECT_LT(max_rcm, 1e-6);
 }
 
+// ---- command limits (Enforce): checked by finite differences of the commands, here
+
+// the recorded commands' ratios to the limits, by finite differences (test::commandRatios)
+test::CommandRatioMax commandRatios(const std::vector<test::StepRecord>& log,
+                                    const CommandLimits& l, double dt) {
+  std::vector<JointVector> qd;
+  for (const test::StepRecord& s : log) qd.push_back(s.out.qd_cmd);
+  return test::commandRatios(qd, l, dt);
+}
+
+// entry along the tool axis at the end of the approach, then three sharp 90-degree corners
+Path sharpCornerPath(const ArmModel& arm, const ToolModel& tool, const Eigen::Vector3d& p_WR,
+                     const ControllerConfig& cfg, double dt) {
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  EXPECT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Joint, test::defaultQ(), dt, a_W));
+  Eigen::Vector3d b1, b2;
+  test::lateralFrame(a_W, b1, b2);
+  return Path({p_WR, p_WR + 0.01 * a_W, p_WR + 0.01 * a_W + 0.004 * b1,
+               p_WR + 0.01 * a_W + 0.004 * b1 + 0.004 * b2,
+               p_WR + 0.016 * a_W + 0.004 * b1 + 0.004 * b2});
+}
+
+class EnforcedLimitsTest : public ControlStackTest {
+ protected:
+  void SetUp() override {
+    cfg.period = 0.001;
+    cfg.limits = test::pandaLimits();
+    cfg.limit_mode = LimitMode::Enforce;
+  }
+};
+
+TEST_F(EnforcedLimitsTest, SharpCornersAtOneKilohertzStayAdmissibleOnThePath) {
+  const double dt = cfg.period;
+  const Path path = sharpCornerPath(arm, tool, p_WR, cfg, dt);
+  ControlStack stack(arm, tool, path, p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Joint);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(stack, plant, test::defaultQ(), dt, 60000, log));
+  ASSERT_EQ(log.back().out.phase, Phase::Done);
+  const test::CommandRatioMax r = commandRatios(log, cfg.limits, dt);
+  double max_rcm = 0.0, max_path = 0.0, t_insertion = 0.0;
+  int limited = 0;
+  for (const test::StepRecord& s : log) {
+    ASSERT_TRUE(allFinite(s.out));
+    limited += s.out.limited ? 1 : 0;
+    if (s.out.phase != Phase::Insertion) continue;
+    t_insertion += dt;
+    max_rcm = std::max(max_rcm, s.out.rcm_error_m);
+    if (s.out.path_progress > 0.01) max_path = std::max(max_path, s.path_error_global);
+  }
+  std::printf("enforced, sharp corners: ratios v %.3f a %.3f j %.3f, net %d steps, RCM max %.3g m, "
+              "path max %.3g m, insertion %.2f s (nominal %.2f s)\n",
+              r.v, r.a, r.j, limited, max_rcm, max_path, t_insertion, path.length() / cfg.v_tissue);
+  EXPECT_LE(r.v, 1.0);
+  EXPECT_LE(r.a, 1.0);
+  EXPECT_LE(r.j, 1.0);
+  // the joint plant integrates qd to first order, O(dt) per unit rotation: about a micron
+  EXPECT_LT(max_rcm, 2e-6);
+  // the tip turns at each vertex within the corner tolerance (plus the plant's own lag)
+  EXPECT_LT(max_path, cfg.corner_tolerance + 2e-6);
+  EXPECT_LT(t_insertion, 1.5 * path.length() / cfg.v_tissue);
+
+  // negative control: the unlimited controller on the same path is far outside the limits
+  ControllerConfig raw = cfg;
+  raw.limit_mode = LimitMode::Report;
+  ControlStack unlimited(arm, tool, path, p_WR, raw);
+  ASSERT_TRUE(test::runLoop(unlimited, plant, test::defaultQ(), dt, 60000, log));
+  const test::CommandRatioMax rr = commandRatios(log, cfg.limits, dt);
+  EXPECT_GT(rr.j, 10.0);
+  EXPECT_GT(rr.a, 10.0);
+}
+
+TEST_F(EnforcedLimitsTest, TheFirstCommandFromRestIsJerkLimited) {
+  ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);
+  ControlStepResult out;
+  stack.step(test::defaultQ(), out);
+  EXPECT_EQ(out.phase, Phase::Approach);
+  EXPECT_FALSE(out.limited);  // the speed scaling, not the net, starts it from rest
+  for (int i = 0; i < kArmDof; ++i) {
+    EXPECT_LE(std::abs(out.qd_cmd[i]), cfg.limits.jerk[i] * cfg.period * cfg.period);
+  }
+  // the unlimited controller's first command is far beyond it
+  ControllerConfig raw = cfg;
+  raw.limit_mode = LimitMode::Report;
+  ControlStack unlimited(arm, tool, shortPath(p_WR), p_WR, raw);
+  unlimited.step(test::defaultQ(), out);
+  EXPECT_GT(out.qd_cmd.cwiseAbs().maxCoeff(), 100.0 * cfg.limits.jerk[1] * cfg.period * cfg.period);
+}
+
+TEST_F(EnforcedLimitsTest, AHoldBrakesWithinTheLimits) {
+  const double dt = cfg.period;
+  const Path path = sharpCornerPath(arm, tool, p_WR, cfg, dt);
+  ControlStack stack(arm, tool, path, p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Joint);
+  std::vector<test::StepRecord> log;
+  // in the approach at full speed, then the measurements turn non-finite: a hold
+  plant.reset(test::defaultQ());
+  for (int k = 0; k < 3000; ++k) {
+    test::StepRecord r;
+    stack.step(plant.q(), r.out);
+    log.push_back(r);
+    ASSERT_TRUE(plant.step(r.out.qd_cmd, r.out.twist_E, dt));
+  }
+  ASSERT_EQ(log.back().out.phase, Phase::Approach);
+  // fast enough that stopping in one step would break the limits
+  const double a_stop = (log.back().out.qd_cmd.array().abs() / (cfg.limits.acceleration.array() * dt)).maxCoeff();
+  ASSERT_GT(a_stop, 2.0);
+  const JointVector nan = JointVector::Constant(std::nan(""));
+  int limited = 0;
+  for (int k = 0; k < 500; ++k) {
+    test::StepRecord r;
+    stack.step(nan, r.out);
+    EXPECT_EQ(r.out.status, ControlStatus::NonFiniteInput);
+    limited += r.out.limited ? 1 : 0;
+    log.push_back(r);
+  }
+  const test::CommandRatioMax rr = commandRatios(log, cfg.limits, dt);
+  EXPECT_LE(rr.a, 1.0);
+  EXPECT_LE(rr.j, 1.0);
+  EXPECT_GT(limited, 1);  // the net did the braking, and says so
+  EXPECT_EQ(log.back().out.qd_cmd, JointVector::Zero());
+}
+
 // ---- guards: each a documented status and finite, zero or reduced outputs
 
 TEST_F(ControlStackTest, NonFiniteJointsHold) {

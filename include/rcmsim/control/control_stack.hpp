@@ -6,10 +6,13 @@
 #include "rcmsim/control/alignment_task.hpp"
 #include "rcmsim/control/arm_model.hpp"
 #include "rcmsim/control/controller_config.hpp"
+#include "rcmsim/control/corner_plan.hpp"
 #include "rcmsim/control/joint_mapping.hpp"
 #include "rcmsim/control/kinematics.hpp"
 #include "rcmsim/control/path.hpp"
 #include "rcmsim/control/path_follower.hpp"
+#include "rcmsim/control/rate_limiter.hpp"
+#include "rcmsim/control/speed_scaling.hpp"
 
 namespace rcmsim::control {
 
@@ -50,6 +53,9 @@ struct ControlStepResult {
   double tip_to_incision_m{0.0};                ///< m, |TR|
   double velocity_scale{1.0};                   ///< 1, uniform joint-velocity scale applied
   double damping{0.0};                          ///< DLS damping mu used
+  double speed_scale{1.0};                      ///< 1, sigma: time scale of the secondary task
+                                                ///< (approach: of the whole twist); 1 in Report
+  bool limited{false};                          ///< the safety net changed the command
   Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};  ///< m, tool tip in the world
   Eigen::Vector3d v_t_W{Eigen::Vector3d::Zero()};  ///< m/s, tip velocity asked of the insertion
 };
@@ -64,7 +70,14 @@ struct ControlStepResult {
 ///   v_t  = PathFollower (alpha K_s + beta d), rotated into E
 ///   qd   = JointMapping(J_E, tau, q)
 /// The phase switches Approach -> Insertion when |TR| < approach_tolerance, and Insertion ->
-/// Done at the path's end. Guards (see ControlStatus) never produce NaN. The path must start at
+/// Done at the path's end. Guards (see ControlStatus) never produce NaN.
+/// With config.limit_mode = Enforce (docs/command-limits.md) the command respects the joint
+/// velocity, acceleration and jerk limits at every step, from rest: the secondary task is
+/// time-scaled by sigma (SpeedScaling) so that qd = f + sigma g stays within the limits, the
+/// path's vertices and end are planned ahead (CornerPlan), the approach's tip and angular speeds
+/// are capped and ramped from rest, and a per-joint RateLimiter is the safety net that catches
+/// what is left (holds, guards, the feedback's own jumps); out.limited counts its interventions.
+/// The alignment task (f) is never scaled for the sake of the secondary task. The path must start at
 /// the incision point and enter along the tool axis (the tip cannot move sideways at the pivot).
 /// step() allocates nothing.
 class ControlStack {
@@ -93,11 +106,23 @@ class ControlStack {
   const ArmModel& arm() const { return arm_; }
   /// Returns the tool model.
   const ToolModel& tool() const { return tool_; }
+  /// Brings the command to rest within the limits (a controlled stop after the run ended or
+  /// aborted): qd_cmd is the safety net's output towards zero; phase and geometry are not
+  /// updated. Returns true while the command is not yet zero.
+  bool brake(ControlStepResult& out);
   /// Returns the alignment data of the last step (flange frame).
   const AlignmentTaskData& alignment() const { return align_; }
 
  private:
   void hold(ControlStatus status, ControlStepResult& out);
+  // enforce mode: sigma target from the vertices and the end ahead of the projection
+  double cornerTarget(const PathProjection& pr, const JointVector& g, double& w_next);
+  // enforce mode: sigma for qd = f + sigma g, the command, the safety net
+  void commandScaled(const JointVector& f, const JointVector& g, double target,
+                     ControlStepResult& out);
+  void limitedTwist(ControlStepResult& out) const;
+  ScaleRateBounds secondaryRateBounds(const JointVector& g) const;
+  bool enforce() const { return config_.limit_mode == LimitMode::Enforce; }
 
   ArmModel arm_;
   ToolModel tool_;
@@ -112,6 +137,12 @@ class ControlStack {
   ArmJacobian J_E_{ArmJacobian::Zero()};
   AlignmentTaskData align_{};
   PathFollowerOutput path_out_{};
+  DampedInverse inverse_{};
+  RateLimiter limiter_;
+  SpeedScaling scaling_{};
+  CornerPlan corner_;
+  Eigen::Matrix<double, kArmDof, 3> M_W_{Eigen::Matrix<double, kArmDof, 3>::Zero()};  // tip
+  // velocity (world) to joint velocity through the insertion task, N and J#
 };
 
 }  // namespace rcmsim::control

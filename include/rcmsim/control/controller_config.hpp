@@ -1,6 +1,8 @@
 // Configuration of the RCM task controller and its joint mapping (plain struct, SI units).
 #pragma once
 
+#include "rcmsim/control/command_limits.hpp"
+
 namespace rcmsim::control {
 
 /// How the alignment task's pseudo-inverse and null-space projector are computed. Both give the
@@ -31,6 +33,19 @@ struct ControllerConfig {
   double dls_max_damping{0.05};      ///< m (mixed units of J), damping at a singular configuration
   double dls_sigma_threshold{0.05};  ///< m, smallest singular value of J_E below which damping starts
   double joint_limit_gain{0.2};      ///< 1/s, self-motion gain pulling joints to mid-range
+  // command limits (docs/command-limits.md); the defaults keep the paper's unlimited controller
+  LimitMode limit_mode{LimitMode::Report};  ///< Enforce: scale the secondary task, cap the
+                                            ///< approach, rate-limit the command; Report: none
+  CommandLimits limits{};            ///< per-joint velocity, acceleration and jerk limits
+  double period{0.1};                ///< s, control period (finite differences, limiter)
+  double max_tip_speed{0.02};        ///< m/s, approach (Enforce): tip speed cap
+  double max_tool_angular_speed{0.3};  ///< rad/s, approach (Enforce): tool angular speed cap
+  double corner_tolerance{2e-6};     ///< m, Enforce: largest cut of a vertex by the turning tip
+  double limit_margin{0.5};          ///< 1, fraction of the acceleration and jerk limits the
+                                     ///< speed scaling plans with (the rest absorbs the
+                                     ///< feedback's own changes); the safety net uses all
+  double speed_ramp_time_constants{5.0};  ///< 1, Enforce: the path speed goes from rest to
+                                          ///< v_tissue in no less than this many 1/lambda
   int path_window_segments{16};      ///< 1, segments searched ahead of the current one per step
   double path_jump_distance{0.005};  ///< m, window distance above which a global search is done
 
