@@ -34,7 +34,7 @@ struct InsertionState {
 InsertionState makeInsertionState(control::NullSpaceMethod method) {
   scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
   const control::ArmModel arm = description::loadArmModelFromUrdf(kModels + "/arm.urdf");
-  control::ControllerConfig cfg = run::controllerConfigFor(s);
+  control::ControllerConfig cfg = run::controllerConfigFor(s, arm);
   cfg.null_space = method;
   InsertionState st;
   st.stack = std::make_unique<control::ControlStack>(arm, s.toolModel(),

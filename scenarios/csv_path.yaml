@@ -27,5 +27,6 @@ path:
   corner_radius: 0.003           # m, corners rounded with 3 mm arcs (a sharp corner jolts the arm)
   file: csv_path.csv             # relative to this file's folder; header line and '#' allowed
 expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   rcm_error_max: 5.0e-5          # m
   path_error_rms: 5.0e-5         # m

@@ -99,5 +99,6 @@ path:
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
 expect:                          # thresholds this run must meet (exit 4 otherwise)
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   rcm_error_max: 5.0e-5          # m, largest RCM error during insertion
   path_error_rms: 2.6e-5         # m, RMS path-following error during insertion

@@ -32,5 +32,6 @@ path:
   turns: 2                       # number of turns
   points_per_turn: 64            # polyline points per turn
 expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   rcm_error_max: 5.0e-5          # m
   path_error_rms: 5.0e-5         # m

@@ -36,5 +36,6 @@ path:
     - [0.006, 0.006, -0.050]
     - [0.003, 0.008, -0.060]
 expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   rcm_error_max: 5.0e-5          # m
   path_error_rms: 5.0e-5         # m

@@ -41,5 +41,6 @@ path:
     - [-0.007, 0.002, -0.039]
     - [-0.002, -0.003, -0.043]
 expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   rcm_error_max: 5.0e-5          # m
   path_error_rms: 5.0e-5         # m

@@ -38,5 +38,6 @@ path:
     - [-0.004, 0.008, -0.038]
     - [-0.005, 0.003, -0.044]
 expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   rcm_error_max: 5.0e-5          # m
   path_error_rms: 5.0e-5         # m

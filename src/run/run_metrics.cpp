@@ -38,7 +38,8 @@ void stats(JsonWriter& w, const char* key, const RunningStats& s, bool all) {
 void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
   m.expect_failures.clear();
   m.expect_checked = e.rcm_error_max || e.rcm_error_rms || e.path_error_rms || e.path_error_std ||
-                     e.path_error_max || e.trocar_force_max || e.path_progress_min;
+                     e.path_error_max || e.trocar_force_max || e.path_progress_min ||
+                     e.admissible.has_value();
   check(e.rcm_error_max, m.rcm_error_m.max(), "rcm_error_max", "m", true, m);
   check(e.rcm_error_rms, m.rcm_error_m.rms(), "rcm_error_rms", "m", true, m);
   check(e.path_error_rms, m.path_error_m.rms(), "path_error_rms", "m", true, m);
@@ -48,6 +49,15 @@ void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
     check(e.trocar_force_max, m.trocar_force_n.max(), "trocar_force_max", "N", true, m);
   }
   check(e.path_progress_min, m.path_progress, "path_progress_min", "", false, m);
+  if (e.admissible && *e.admissible != m.admissible()) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "admissible: measured %s (velocity %.4g, acceleration %.4g, jerk %.4g of the "
+                  "limits) expected %s",
+                  m.admissible() ? "true" : "false", m.max_velocity_ratio,
+                  m.max_acceleration_ratio, m.max_jerk_ratio, *e.admissible ? "true" : "false");
+    m.expect_failures.emplace_back(buf);
+  }
 }
 
 std::string metricsToJson(const RunMetrics& m) {
@@ -89,6 +99,15 @@ std::string metricsToJson(const RunMetrics& m) {
     w.key("trocar_displacement_m").null();
   }
   w.endObject();
+  w.key("command").beginObject();
+  w.key("limits").value(m.limits_mode);
+  w.key("max_velocity_ratio").value(m.max_velocity_ratio);
+  w.key("max_acceleration_ratio").value(m.max_acceleration_ratio);
+  w.key("max_jerk_ratio").value(m.max_jerk_ratio);
+  w.key("limited_steps").value(m.limited_steps);
+  w.key("stop_steps").value(m.stop_steps);
+  w.key("admissible").value(m.admissible());
+  w.endObject();
   w.key("expect").beginObject();
   w.key("checked").value(m.expect_checked);
   w.key("passed").value(m.expect_failures.empty());
@@ -126,6 +145,13 @@ std::string metricsSummary(const RunMetrics& m) {
                   m.trocar_force_n.max(), m.trocar_force_n.rms(), m.trocar_displacement_m.max());
     s += buf;
   }
+  std::snprintf(buf, sizeof buf,
+                "  command   : %s (%s); of the limits: velocity %.3g, acceleration %.3g, jerk "
+                "%.3g; safety net %lld steps\n",
+                m.admissible() ? "admissible" : "NOT ADMISSIBLE", m.limits_mode.c_str(),
+                m.max_velocity_ratio, m.max_acceleration_ratio, m.max_jerk_ratio,
+                m.limited_steps);
+  s += buf;
   if (m.expect_checked) {
     s += m.expect_failures.empty() ? "  expect    : all thresholds passed\n"
                                    : "  expect    : FAILED\n";

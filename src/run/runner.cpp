@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rcmsim/control/command_monitor.hpp"
 #include "rcmsim/control/rcm_metrics.hpp"
 #include "rcmsim/description/urdf_loader.hpp"
 #include "rcmsim/run/model_paths.hpp"
@@ -54,7 +55,8 @@ class ProgressLine {
 
 }  // namespace
 
-control::ControllerConfig controllerConfigFor(const scenario::Scenario& s) {
+control::ControllerConfig controllerConfigFor(const scenario::Scenario& s,
+                                              const control::ArmModel& arm) {
   control::ControllerConfig c;
   c.lambda = s.control.lambda;
   c.approach_gain = s.control.approach_gain;
@@ -67,6 +69,13 @@ control::ControllerConfig controllerConfigFor(const scenario::Scenario& s) {
                      : control::NullSpaceMethod::Analytic;
   c.dls_max_damping = s.control.damping;
   c.joint_limit_gain = s.control.joint_limit_gain;
+  c.limit_mode = s.control.limits == scenario::LimitsMode::kEnforce ? control::LimitMode::Enforce
+                                                                    : control::LimitMode::Report;
+  c.limits = control::commandLimitsFor(arm, s.robot.acceleration_limits, s.robot.jerk_limits);
+  c.period = s.control.period;
+  c.max_tip_speed = s.control.max_tip_speed;
+  c.max_tool_angular_speed = s.control.max_tool_angular_speed;
+  c.corner_tolerance = s.control.corner_tolerance;
   return c;
 }
 
@@ -94,7 +103,7 @@ Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::M
 
   // the controller on the reference path
   control::Path path(scenario::pathPointsWorld(scenario_));
-  const control::ControllerConfig cfg = controllerConfigFor(scenario_);
+  const control::ControllerConfig cfg = controllerConfigFor(scenario_, arm_);
   cfg.validate();
   stack_ = std::make_unique<control::ControlStack>(arm_, scenario_.toolModel(), std::move(path),
                                                    scenario_.trocar.position, cfg);
@@ -137,6 +146,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
   m.integration = dynamic ? std::string("mujoco-") + scenario::toString(s.physics.integrator)
                           : std::string(scenario::toString(s.kinematic.integration));
   m.has_trocar = dynamic;
+  m.limits_mode = scenario::toString(s.control.limits);
+  control::CommandMonitor monitor(stack_->config().limits, s.control.period);
 
   std::unique_ptr<TimeseriesWriter> csv;
   if (!opt.out_dir.empty()) csv = std::make_unique<TimeseriesWriter>(opt.out_dir + "/timeseries.csv");
@@ -158,10 +169,13 @@ RunMetrics Runner::run(const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   long long k = 0;
   double t = 0.0;
+  bool stopping = false;
   for (;; ++k) {
     t = static_cast<double>(k) * period;
     q = dynamic ? dynamic_->q() : kinematic_->q();
     stack_->step(q, res);
+    monitor.add(res.qd_cmd);
+    if (res.limited) ++m.limited_steps;
 
     // phase bookkeeping: the approach ends the first step the controller is in insertion
     if (!in_insertion && res.phase != control::Phase::Approach) {
@@ -201,6 +215,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
       row.trocar_force_n = force;
       row.trocar_displacement_m = disp;
       row.status = static_cast<int>(res.status);
+      row.speed_scale = res.speed_scale;
+      row.limited = res.limited;
       csv->write(row);
     }
     if (opt.observer) {
@@ -222,12 +238,14 @@ RunMetrics Runner::run(const RunOptions& opt) {
       std::snprintf(why, sizeof why, "watchdog: RCM error %.3g m exceeds watchdog.rcm_error_limit %.3g m at t = %.3f s",
                     res.rcm_error_m, s.watchdog.rcm_error_limit, t);
       m.abort_reason = why;
+      stopping = true;
       break;
     }
     if (dynamic && !(force <= s.watchdog.trocar_force_limit)) {
       std::snprintf(why, sizeof why, "watchdog: trocar force %.3g N exceeds watchdog.trocar_force_limit %.3g N at t = %.3f s",
                     force, s.watchdog.trocar_force_limit, t);
       m.abort_reason = why;
+      stopping = true;
       break;
     }
     if (res.phase == control::Phase::Done) {
@@ -257,6 +275,39 @@ RunMetrics Runner::run(const RunOptions& opt) {
       break;
     }
   }
+  // a controlled stop after a watchdog abort: the arm moving at the trip is brought to rest
+  // within the limits (at most 2 s), as a robot's own stop reaction would
+  if (stopping && stack_->config().limit_mode == control::LimitMode::Enforce) {
+    const long long max_stop = static_cast<long long>(std::ceil(2.0 / period));
+    for (long long i = 0; i < max_stop; ++i) {
+      bool ok = true;
+      if (dynamic) {
+        ok = dynamic_->step(res.qd_cmd) == sim::StepStatus::kOk;
+      } else {
+        ok = kinematic_->step(res.qd_cmd, res.twist_E, period);
+      }
+      if (!ok) break;
+      ++k;
+      t = static_cast<double>(k) * period;
+      const bool moving = stack_->brake(res);
+      monitor.add(res.qd_cmd);
+      if (res.limited) ++m.limited_steps;
+      ++m.stop_steps;
+      if (csv && k % s.output.log_every == 0) {
+        // the stop's commands are recorded too; the task metrics are those of the abort
+        row.t_s = t;
+        row.q_rad = dynamic ? dynamic_->q() : kinematic_->q();
+        row.qd_cmd_rad_s = res.qd_cmd;
+        row.speed_scale = res.speed_scale;
+        row.limited = res.limited;
+        csv->write(row);
+      }
+      if (!moving && res.qd_cmd.isZero(0.0)) break;
+    }
+  }
+  m.max_velocity_ratio = monitor.ratios().velocity;
+  m.max_acceleration_ratio = monitor.ratios().acceleration;
+  m.max_jerk_ratio = monitor.ratios().jerk;
   progress.finish();
   // the CSV's last rows are formatted and flushed by its writer thread: part of the run's time
   if (csv) csv->finish();

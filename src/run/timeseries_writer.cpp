@@ -12,7 +12,7 @@ std::string TimeseriesWriter::header() {
       "tip_x_m,tip_y_m,tip_z_m";
   for (int i = 1; i <= control::kArmDof; ++i) h += ",q" + std::to_string(i) + "_rad";
   for (int i = 1; i <= control::kArmDof; ++i) h += ",qd_cmd" + std::to_string(i) + "_rad_s";
-  h += ",trocar_force_n,trocar_displacement_m,status";
+  h += ",trocar_force_n,trocar_displacement_m,status,speed_scale,limited";
   return h;
 }
 
@@ -49,6 +49,8 @@ std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
   n = put(buf, n, r.trocar_force_n);
   n = put(buf, n, r.trocar_displacement_m);
   n = put(buf, n, r.status);
+  n = put(buf, n, r.speed_scale);
+  n = put(buf, n, r.limited ? 1 : 0);
   buf[n++] = '\n';
   return n;
 }

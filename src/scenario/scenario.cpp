@@ -99,6 +99,9 @@ void Scenario::validate() const {
   c.nonNegative("control.damping", control.damping, "(DLS damping)");
   c.nonNegative("control.joint_limit_gain", control.joint_limit_gain, "1/s");
   c.eulerStable("control.joint_limit_gain", control.joint_limit_gain, control.period);
+  c.positive("control.max_tip_speed", control.max_tip_speed, "m/s");
+  c.positive("control.max_tool_angular_speed", control.max_tool_angular_speed, "rad/s");
+  c.positive("control.corner_tolerance", control.corner_tolerance, "m");
 
   // physics: the control period is a whole number of MuJoCo steps
   c.positive("physics.timestep", physics.timestep, "s");
@@ -112,6 +115,9 @@ void Scenario::validate() const {
 
   for (int i = 0; i < control::kArmDof; ++i) {
     c.finite("robot.initial_q[" + std::to_string(i) + "]", robot.initial_q[i], "rad");
+    c.positive("robot.limits.acceleration[" + std::to_string(i) + "]",
+               robot.acceleration_limits[i], "rad/s^2");
+    c.positive("robot.limits.jerk[" + std::to_string(i) + "]", robot.jerk_limits[i], "rad/s^3");
   }
 
   c.positive("tool.length", tool.length, "m");
@@ -203,6 +209,7 @@ const char* toString(NullspaceMethod v) {
 const char* toString(PhysicsIntegrator v) {
   return v == PhysicsIntegrator::kImplicitFast ? "implicitfast" : "implicit";
 }
+const char* toString(LimitsMode v) { return v == LimitsMode::kEnforce ? "enforce" : "report"; }
 const char* toString(PathFrame v) { return v == PathFrame::kTrocar ? "trocar" : "world"; }
 const char* toString(PathType v) {
   switch (v) {

@@ -123,7 +123,8 @@ void ifPresent(const YAML::Node& map, const char* key, F&& read) {
 void readControl(const YamlContext& ctx, const YAML::Node& m, ControlConfig& c) {
   checkKeys(ctx, m, "control",
             {"period", "lambda", "approach_gain", "beta", "v_tissue", "approach_tolerance",
-             "entry_alignment_gain", "nullspace", "damping", "joint_limit_gain"});
+             "entry_alignment_gain", "nullspace", "damping", "joint_limit_gain", "limits",
+             "max_tip_speed", "max_tool_angular_speed", "corner_tolerance"});
   ifPresent(m, "period",
             [&](const YAML::Node& n) { c.period = readDouble(ctx, n, "control.period", "s"); });
   ifPresent(m, "lambda",
@@ -152,6 +153,20 @@ void readControl(const YamlContext& ctx, const YAML::Node& m, ControlConfig& c) 
   });
   ifPresent(m, "joint_limit_gain", [&](const YAML::Node& n) {
     c.joint_limit_gain = readDouble(ctx, n, "control.joint_limit_gain", "1/s");
+  });
+  ifPresent(m, "limits", [&](const YAML::Node& n) {
+    c.limits = readEnum<LimitsMode>(ctx, n, "control.limits",
+                                    {{"enforce", LimitsMode::kEnforce},
+                                     {"report", LimitsMode::kReport}});
+  });
+  ifPresent(m, "max_tip_speed", [&](const YAML::Node& n) {
+    c.max_tip_speed = readDouble(ctx, n, "control.max_tip_speed", "m/s");
+  });
+  ifPresent(m, "max_tool_angular_speed", [&](const YAML::Node& n) {
+    c.max_tool_angular_speed = readDouble(ctx, n, "control.max_tool_angular_speed", "rad/s");
+  });
+  ifPresent(m, "corner_tolerance", [&](const YAML::Node& n) {
+    c.corner_tolerance = readDouble(ctx, n, "control.corner_tolerance", "m");
   });
 }
 
@@ -231,7 +246,10 @@ void readExpect(const YamlContext& ctx, const YAML::Node& m, ExpectConfig& e) {
       {"path_progress_min", &e.path_progress_min}};
   std::vector<std::string> names;
   for (const auto& f : fields) names.emplace_back(f.first);
+  names.emplace_back("admissible");
   checkKeys(ctx, m, "expect", names);
+  ifPresent(m, "admissible",
+            [&](const YAML::Node& n) { e.admissible = readBool(ctx, n, "expect.admissible"); });
   for (const auto& f : fields) {
     const std::string key = f.first;
     const char* unit = key == "trocar_force_max"    ? "N"
@@ -374,11 +392,24 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
     });
   });
   ifPresent(root, "robot", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "robot", {"initial_q"});
+    checkKeys(ctx, m, "robot", {"initial_q", "limits"});
     ifPresent(m, "initial_q", [&](const YAML::Node& n) {
       const std::vector<double> q =
           detail::readNumbers(ctx, n, "robot.initial_q", "rad", control::kArmDof);
       for (int i = 0; i < control::kArmDof; ++i) s.robot.initial_q[i] = q[i];
+    });
+    ifPresent(m, "limits", [&](const YAML::Node& lm) {
+      checkKeys(ctx, lm, "robot.limits", {"acceleration", "jerk"});
+      ifPresent(lm, "acceleration", [&](const YAML::Node& n) {
+        const std::vector<double> v = detail::readNumbers(ctx, n, "robot.limits.acceleration",
+                                                          "rad/s^2", control::kArmDof);
+        for (int i = 0; i < control::kArmDof; ++i) s.robot.acceleration_limits[i] = v[i];
+      });
+      ifPresent(lm, "jerk", [&](const YAML::Node& n) {
+        const std::vector<double> v =
+            detail::readNumbers(ctx, n, "robot.limits.jerk", "rad/s^3", control::kArmDof);
+        for (int i = 0; i < control::kArmDof; ++i) s.robot.jerk_limits[i] = v[i];
+      });
     });
   });
   ifPresent(root, "tool", [&](const YAML::Node& m) {

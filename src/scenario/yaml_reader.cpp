@@ -18,9 +18,11 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& allSectionK
       {"kinematic", {"integration"}},
       {"control",
        {"period", "lambda", "approach_gain", "entry_alignment_gain", "beta", "v_tissue",
-        "approach_tolerance", "nullspace", "damping", "joint_limit_gain"}},
+        "approach_tolerance", "nullspace", "damping", "joint_limit_gain", "limits",
+        "max_tip_speed", "max_tool_angular_speed", "corner_tolerance"}},
       {"physics", {"timestep", "integrator"}},
-      {"robot", {"initial_q"}},
+      {"robot", {"initial_q", "limits"}},
+      {"robot.limits", {"acceleration", "jerk"}},
       {"tool", {"length", "radius"}},
       {"trocar",
        {"position", "normal", "stiffness", "damping", "clearance", "normal_stiffness",
@@ -34,7 +36,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& allSectionK
         "turns", "points_per_turn"}},
       {"expect",
        {"rcm_error_max", "rcm_error_rms", "path_error_rms", "path_error_std", "path_error_max",
-        "trocar_force_max", "path_progress_min"}},
+        "trocar_force_max", "path_progress_min", "admissible"}},
   };
   return keys;
 }

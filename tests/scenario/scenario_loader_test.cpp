@@ -157,6 +157,19 @@ TEST(ScenarioLoader, MinimalFileGetsTheDocumentedDefaults) {
   EXPECT_FALSE(s.expect.rcm_error_max.has_value());
   const double q_default[7] = {0, -0.3, 0, -2.2, 0, 2.0, 0.8};
   for (int i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(s.robot.initial_q[i], q_default[i]);
+  // command limits: enforced, with Franka's published Panda acceleration and jerk limits
+  EXPECT_EQ(s.control.limits, LimitsMode::kEnforce);
+  const double acc[7] = {15, 7.5, 10, 12.5, 15, 20, 20};
+  const double jerk[7] = {7500, 3750, 5000, 6250, 7500, 10000, 10000};
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_DOUBLE_EQ(s.robot.acceleration_limits[i], acc[i]);
+    EXPECT_DOUBLE_EQ(s.robot.jerk_limits[i], jerk[i]);
+  }
+  EXPECT_DOUBLE_EQ(s.control.max_tip_speed, 0.02);
+  EXPECT_DOUBLE_EQ(s.control.max_tool_angular_speed, 0.3);
+  EXPECT_DOUBLE_EQ(s.control.corner_tolerance, 2e-6);
+  EXPECT_DOUBLE_EQ(s.path.corner_radius, 0.0);
+  EXPECT_FALSE(s.expect.admissible.has_value());
 }
 
 TEST(ScenarioLoader, ReadsEveryOptionalKey) {
@@ -164,7 +177,10 @@ TEST(ScenarioLoader, ReadsEveryOptionalKey) {
 name: all-keys
 mode: kinematic
 kinematic: {integration: joint}
-control: {nullspace: svd, damping: 0.01, joint_limit_gain: 0.5}
+control: {nullspace: svd, damping: 0.01, joint_limit_gain: 0.5, limits: report,
+          max_tip_speed: 0.05, max_tool_angular_speed: 0.5, corner_tolerance: 1e-5}
+robot:
+  limits: {acceleration: [1, 2, 3, 4, 5, 6, 7], jerk: [10, 20, 30, 40, 50, 60, 70]}
 physics: {integrator: implicit}
 trocar: {clearance: 0.001, normal_stiffness: 800, normal_damping: 2}
 watchdog: {rcm_error_limit: 0.003, trocar_force_limit: 7}
@@ -174,7 +190,8 @@ output:
   camera: free
   free_camera: {lookat: [0.5, 0.1, 0.2], distance: 0.6, azimuth: 90, elevation: -30}
   log_every: 10
-expect: {rcm_error_rms: 1e-5, path_error_max: 2e-4, trocar_force_max: 1.5, path_progress_min: 0.99}
+expect: {rcm_error_rms: 1e-5, path_error_max: 2e-4, trocar_force_max: 1.5, path_progress_min: 0.99,
+         admissible: true}
 path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_turn: 16}
 )";
   const Scenario s = loadScenarioFromString(yaml, "all.yaml");
@@ -195,6 +212,14 @@ path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_tur
   EXPECT_DOUBLE_EQ(*s.expect.path_progress_min, 0.99);
   EXPECT_EQ(s.path.type, PathType::kCircle);
   EXPECT_EQ(s.path.helix.points_per_turn, 16);
+  EXPECT_EQ(s.control.limits, LimitsMode::kReport);
+  EXPECT_DOUBLE_EQ(s.control.max_tip_speed, 0.05);
+  EXPECT_DOUBLE_EQ(s.control.max_tool_angular_speed, 0.5);
+  EXPECT_DOUBLE_EQ(s.control.corner_tolerance, 1e-5);
+  EXPECT_DOUBLE_EQ(s.robot.acceleration_limits[6], 7.0);
+  EXPECT_DOUBLE_EQ(s.robot.jerk_limits[1], 20.0);
+  ASSERT_TRUE(s.expect.admissible);
+  EXPECT_TRUE(*s.expect.admissible);
 }
 
 // ---- malformed fixtures: one line naming the file and the key path ---------------------------
@@ -263,7 +288,14 @@ INSTANTIATE_TEST_SUITE_P(
                 false},
         BadCase{"missing_path.yaml", "path", "missing", false},
         BadCase{"csv_bad_row.yaml", "path.file", "bad_row.csv:4: 2 column(s), expected 3", false},
-        BadCase{"misplaced_key.yaml", "stiffness", "did you mean 'trocar.stiffness'?", false}),
+        BadCase{"misplaced_key.yaml", "stiffness", "did you mean 'trocar.stiffness'?", false},
+        BadCase{"jerk_count.yaml", "robot.limits.jerk", "expected 7 values (rad/s^3), got 6",
+                false},
+        BadCase{"negative_acceleration.yaml", "robot.limits.acceleration[1]",
+                "-7.5 must be > 0 rad/s^2", false},
+        BadCase{"unknown_limits_mode.yaml", "control.limits",
+                "'enforced' is not one of enforce, report", false},
+        BadCase{"zero_tip_speed.yaml", "control.max_tip_speed", "0 must be > 0 m/s", false}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       n = n.substr(0, n.find('.'));

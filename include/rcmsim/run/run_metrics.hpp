@@ -36,6 +36,18 @@ struct RunMetrics {
   RunningStats trocar_force_n;       ///< N, tool-on-trocar contact force (dynamic only)
   RunningStats trocar_displacement_m;  ///< m, trocar from rest (dynamic only)
   bool has_trocar{false};            ///< dynamic mode: trocar statistics are meaningful
+  // the joint command against the limits (finite differences from rest, every step run)
+  std::string limits_mode{"enforce"};  ///< "enforce" | "report" (control.limits)
+  double max_velocity_ratio{0.0};      ///< 1, max over steps and joints of |qd| / limit
+  double max_acceleration_ratio{0.0};  ///< 1, max |a| / limit, a = (qd_k - qd_k-1) / period
+  double max_jerk_ratio{0.0};          ///< 1, max |j| / limit, j = (a_k - a_k-1) / period
+  long long limited_steps{0};          ///< steps where the safety net changed the command
+  long long stop_steps{0};             ///< steps of the controlled stop after an abort
+  /// All three ratios <= 1.
+  bool admissible() const {
+    return max_velocity_ratio <= 1.0 + 1e-9 && max_acceleration_ratio <= 1.0 + 1e-9 &&
+           max_jerk_ratio <= 1.0 + 1e-9;
+  }
 
   std::vector<std::string> expect_failures;  ///< one line per failed `expect` threshold
   bool expect_checked{false};                ///< the scenario had an `expect` section

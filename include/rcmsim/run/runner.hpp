@@ -53,7 +53,9 @@ struct RunOptions {
 /// watchdog checks it; the plant then advances one period with qd_cmd. The run ends at the path's
 /// end (phase done), at `duration` (or max_sim_time), or on an abort: watchdog (RCM error
 /// over watchdog.rcm_error_limit during insertion, trocar force over watchdog.trocar_force_limit),
-/// a MuJoCo warning, or a non-finite state.
+/// a MuJoCo warning, or a non-finite state. After a watchdog abort the arm is brought to rest
+/// within the command limits (a controlled stop, control.limits enforce) before the run ends.
+/// Every command, the stop's included, is measured against the limits (RunMetrics::command).
 class Runner {
  public:
   /// Loads the arm model from `model_dir` (empty: findModelDir()) and builds controller and
@@ -88,8 +90,10 @@ class Runner {
   bool ran_{false};
 };
 
-/// The controller configuration a scenario asks for.
-control::ControllerConfig controllerConfigFor(const scenario::Scenario& s);
+/// The controller configuration a scenario asks for, with the command limits of `arm` (its
+/// velocity limits) and of the scenario (acceleration, jerk).
+control::ControllerConfig controllerConfigFor(const scenario::Scenario& s,
+                                              const control::ArmModel& arm);
 /// The world configuration a scenario asks for.
 sim::WorldConfig worldConfigFor(const scenario::Scenario& s);
 

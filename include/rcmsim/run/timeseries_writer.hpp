@@ -29,6 +29,8 @@ struct TimeseriesRow {
   double trocar_force_n{0.0};         ///< N, tool-on-trocar contact force (NaN in kinematic mode)
   double trocar_displacement_m{0.0};  ///< m, trocar body from rest (NaN in kinematic mode)
   int status{0};                      ///< controller status code (see docs/controller.md)
+  double speed_scale{1.0};            ///< 1, time scale sigma of the secondary task
+  bool limited{false};                ///< the safety net changed the command this step
 };
 
 /// Writes "<dir>/timeseries.csv" through an AtomicFile: the file gets its final name on

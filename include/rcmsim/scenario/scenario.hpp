@@ -18,6 +18,8 @@ enum class Mode { kKinematic, kDynamic };
 enum class KinematicIntegration { kPose, kJoint };
 /// `control.nullspace`: how the alignment task's null-space projector is built.
 enum class NullspaceMethod { kAnalytic, kSvd };
+/// `control.limits`: whether the command limits are enforced or only measured.
+enum class LimitsMode { kEnforce, kReport };
 /// `physics.integrator`: how the dynamic plant advances (docs/world-model.md).
 enum class PhysicsIntegrator { kImplicitFast, kImplicit };
 /// `path.frame`: the frame the path points are given in.
@@ -46,6 +48,10 @@ struct ControlConfig {
   double damping{0.05};          // m (mixed units of J), largest DLS damping, reached at a
                                  // singular J; none while sigma_min(J) > 0.05 (>= 0)
   double joint_limit_gain{0.2};  // 1/s, joint-limit avoidance (self-motion), >= 0
+  LimitsMode limits{LimitsMode::kEnforce};  // enforce | report (docs/command-limits.md)
+  double max_tip_speed{0.02};            // m/s, approach: tip speed cap (> 0; enforce only)
+  double max_tool_angular_speed{0.3};    // rad/s, approach: tool angular speed cap (> 0)
+  double corner_tolerance{2.0e-6};       // m, largest cut of a path vertex by the turning tip
 };
 
 /// `physics:` section (dynamic mode only).
@@ -58,6 +64,11 @@ struct PhysicsConfig {
 /// `robot:` section.
 struct RobotConfig {
   control::JointVector initial_q{0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8};  // rad, initial joints
+  // robot.limits: joint command limits (the velocity limits come from the URDF); defaults are
+  // Franka's published figures for the Panda
+  control::JointVector acceleration_limits{15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0};  // rad/s^2
+  control::JointVector jerk_limits{7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0,
+                                   10000.0};  // rad/s^3
 };
 
 /// `tool:` section: the straight rigid tool along the flange z-axis.
@@ -141,6 +152,7 @@ struct ExpectConfig {
   std::optional<double> path_error_max;     // m
   std::optional<double> trocar_force_max;   // N
   std::optional<double> path_progress_min;  // 1, fraction of the path length in [0, 1]
+  std::optional<bool> admissible;           // the command respected every limit (true)
 };
 
 /// One simulation run. Every field has its default; only `path` is required in a file.
@@ -176,6 +188,7 @@ const char* toString(Mode v);
 const char* toString(KinematicIntegration v);
 const char* toString(NullspaceMethod v);
 const char* toString(PhysicsIntegrator v);
+const char* toString(LimitsMode v);
 const char* toString(PathFrame v);
 const char* toString(PathType v);
 const char* toString(CameraView v);
