@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "rcmsim/control/approach_task.hpp"
@@ -108,12 +109,16 @@ double ControlStack::cornerTarget(const PathProjection& pr, const JointVector& g
   const double r_plan = 0.5 * rb.rate;
   const double horizon = v / (2.0 * r_plan) + lag;  // from full speed to rest
   // u (s) of a jump dg of the scaled joint velocities (docs: CornerPlan)
+  // The turn's acceleration and the onset of sigma's own change after it add up in the same
+  // joints: the turn gets kCornerShare of the margin, so that the two stay inside the limits
+  constexpr double kCornerShare = 0.6;
+  const double m_turn = kCornerShare * m;
   auto spreadTime = [&](const JointVector& dg) {
     double u = 0.0;
     for (int i = 0; i < kArmDof; ++i) {
       const double d = std::abs(dg[i]);
-      u = std::max(u, d / (m * lim.acceleration[i]));
-      u = std::max(u, d / (m * lim.jerk[i] * dt));
+      u = std::max(u, d / (m_turn * lim.acceleration[i]));
+      u = std::max(u, d / (m_turn * lim.jerk[i] * dt));
     }
     return u;
   };
@@ -142,7 +147,10 @@ double ControlStack::cornerTarget(const PathProjection& pr, const JointVector& g
                                         corner_.maxWindow(j));
       D = path_.arcLengthAt(j) - pr.s - CornerPlan::windowHalfLength(sigma_c, u, v);
       // the window is sized for the planned speed; arriving faster, the LP bound slows the tip
-      if (j == pr.segment + 1) w_next = CornerPlan::windowHalfLength(sigma_c, u, v);
+      // a turn that fits in one period needs no window: the one-step jump is admissible
+      if (j == pr.segment + 1) {
+        w_next = sigma_c * u > dt ? CornerPlan::windowHalfLength(sigma_c, u, v) : 0.0;
+      }
       g_prev = g_next;
     }
     target = std::min(target, CornerPlan::brakingTarget(sigma_c, D - lag, r_plan, v));
@@ -338,10 +346,21 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
     if (insertion_twist) {
       // M_W: world tip velocity -> joint velocity through the insertion task, N and J#
       Eigen::Matrix<double, 6, 3> T_E;
+      // between min_insertion_depth d0 and 2 d0 the full law is blended in smoothly over the
+      // axial-only one it replaces, so that the lateral motion does not start with a step
+      const double d0 = config_.min_insertion_depth;
+      const double x = d0 > 0.0 ? (out.tip_to_incision_m - d0) / d0 : 1.0;
+      const double w_full = x <= 0.0 ? 0.0 : (x >= 1.0 ? 1.0 : x * x * (3.0 - 2.0 * x));
       for (int c = 0; c < 3; ++c) {
         const Eigen::Vector3d e_E = R_EW.col(c);  // world axis c in E
-        T_E.col(c) = InsertionTask::twist(e_E, TR_E, ET_E, a_E, config_.min_insertion_depth,
-                                          config_.min_axial_cosine, ins);
+        T_E.col(c) = InsertionTask::twist(e_E, TR_E, ET_E, a_E, d0, config_.min_axial_cosine, ins);
+        if (w_full < 1.0 && ins == InsertionStatus::Ok) {
+          InsertionStatus axial_status = InsertionStatus::Ok;
+          const Twist axial =
+              InsertionTask::twist(e_E, TR_E, ET_E, a_E, std::numeric_limits<double>::infinity(),
+                                   config_.min_axial_cosine, axial_status);
+          T_E.col(c) = w_full * T_E.col(c) + (1.0 - w_full) * axial;
+        }
       }
       NT.noalias() = align_.N * T_E;  // world tip velocity -> flange twist
       for (int c = 0; c < 3; ++c) {

@@ -25,19 +25,38 @@ double CornerPlan::maxWindow(std::size_t j) const {
   return 0.45 * std::min(l1, l2);
 }
 
+void CornerPlan::open(std::size_t j, double w) {
+  window_vertex_ = j;
+  window_w_ = w;
+  lambda_ = 0.0;  // from K1, even when opened late: the command stays continuous
+}
+
 Eigen::Vector3d CornerPlan::direction(const PathProjection& pr, double w_next) {
   const std::size_t k = pr.segment;
-  // a window closes when its turn is done or the tip has gone on to a later segment
-  if (window_vertex_ != kNone && (lambda_ >= 1.0 || k > window_vertex_)) window_vertex_ = kNone;
+  // a window closes when its turn is done and the tip is past the vertex (a tip that lags the
+  // commanded turn keeps K2 until it gets there), or once the tip is two segments further on
+  if (window_vertex_ != kNone && k >= window_vertex_ &&
+      (lambda_ >= 1.0 || k > window_vertex_ + 1)) {
+    handled_vertex_ = std::max(handled_vertex_, window_vertex_);
+    window_vertex_ = kNone;
+  }
+  // the vertex behind: a tip that cut inside the corner (or ran on during the last turn) can
+  // reach segment k before the window of vertex k opened; it turns now
+  if (window_vertex_ == kNone && k >= 1 && handled_vertex_ < k) {
+    const double w = planned_vertex_ == k ? planned_w_ : std::min(w_next, maxWindow(k));
+    if (w > 0.0) {
+      open(k, w);
+    } else {
+      handled_vertex_ = k;
+    }
+  }
+  // the vertex ahead
   const std::size_t j_next = k + 1;
   if (window_vertex_ == kNone && j_next + 1 < path_->size()) {
     const double w = std::min(w_next, maxWindow(j_next));
-    const double D = path_->arcLengthAt(j_next) - pr.s;
-    if (w > 0.0 && D <= w) {
-      window_vertex_ = j_next;
-      window_w_ = w;
-      lambda_ = std::clamp(0.5 - 0.5 * D / w, 0.0, 1.0);  // late windows start part-way
-    }
+    planned_vertex_ = j_next;
+    planned_w_ = w;
+    if (w > 0.0 && path_->arcLengthAt(j_next) - pr.s <= w) open(j_next, w);
   }
   if (window_vertex_ == kNone) return pr.K_s;
   const std::size_t j = window_vertex_;

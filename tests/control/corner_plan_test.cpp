@@ -51,9 +51,40 @@ TEST(CornerPlan, TheTurnCutsTheVertexByThePlannedAmount) {
   ASSERT_TRUE(t.reached_end);
   // a turn linear in time passes the vertex at |dv| T / 8 = tol (the planned bound); that point
   // lies on the corner's bisector, cos(theta / 2) = cos(45 deg) of it from each leg
-  EXPECT_NEAR(t.max_cut, tol * std::cos(M_PI / 4.0), 0.01 * tol);
+  // (to the integration step: the window opens on the first step within w of the vertex)
+  EXPECT_NEAR(t.max_cut, tol * std::cos(M_PI / 4.0), 0.03 * tol);
   // the turn takes at least the time the limits ask for, T = sigma_c u
   EXPECT_NEAR(t.turning_time, sigma_c * u, 2e-4);
+}
+
+TEST(CornerPlan, ATipInsideTheCornerStillTurnsGradually) {
+  // the tip runs 3 windows inside the corner: its projection passes onto the second leg before
+  // it comes within w of the vertex, and the window must open there instead of being skipped
+  const Path path(
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -0.005), Eigen::Vector3d(0.005, 0, -0.005)});
+  const double v = 3e-4, w = 5e-6, dt = 1e-4;
+  CornerPlan plan(path);
+  PathCursor cursor;
+  Eigen::Vector3d p(3.0 * w, 0.0, 0.0);
+  Eigen::Vector3d K_prev = path.tangent(0);
+  double largest_step = 0.0;
+  bool turned = false;
+  for (int k = 0; k < 200000 && p.x() < 0.004; ++k) {
+    PathProjection pr;
+    path.projectWindowed(p, cursor, 16, 1.0, pr, true);
+    const Eigen::Vector3d K = plan.direction(pr, w);
+    largest_step = std::max(largest_step, (K - K_prev).norm());
+    turned = turned || plan.windowVertex() == 1;
+    K_prev = K;
+    p += v * dt * K;
+    plan.advance(v * dt);
+  }
+  EXPECT_TRUE(turned);
+  // the planned step of the direction is |K2 - K1| v dt / (2 w); a skipped window would jump by
+  // |K2 - K1| = 1.41 in one step
+  const double planned = std::sqrt(2.0) * v * dt / (2.0 * w);
+  EXPECT_LE(largest_step, 1.001 * planned);
+  EXPECT_NEAR(K_prev.x(), 1.0, 1e-12);  // on along the second leg
 }
 
 TEST(CornerPlan, WithoutAWindowThePolylineIsFollowedExactly) {

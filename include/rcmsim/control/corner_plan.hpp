@@ -41,7 +41,10 @@ class CornerPlan {
   /// Returns the direction (not unit inside a window) for the tip's tangential velocity at the
   /// projection `pr`: K1 + lambda (K2 - K1) inside the window of a vertex, the segment's tangent
   /// elsewhere. `w_next` (m) is the window half-length planned for the next vertex: its window
-  /// opens when the tip comes within w_next of it, and keeps that length until it closes.
+  /// opens when the tip comes within w_next of it, and keeps that length until it closes. A tip
+  /// that cuts inside a corner can reach the next segment before that: the window then opens
+  /// there, and so does the window of a vertex passed while the previous turn was still going
+  /// on. A window always starts from K1, so that the commanded direction is continuous.
   Eigen::Vector3d direction(const PathProjection& pr, double w_next);
   /// Advances the open window's blend by the commanded arc length ds (m): lambda += ds / (2 w);
   /// the window closes at lambda = 1.
@@ -69,6 +72,10 @@ class CornerPlan {
   std::size_t window_vertex_{kNone};
   double window_w_{0.0};
   double lambda_{0.0};
+  std::size_t planned_vertex_{kNone};  // the vertex ahead and its planned window half-length
+  double planned_w_{0.0};
+  std::size_t handled_vertex_{0};  // the last vertex turned through (0: the start)
+  void open(std::size_t j, double w);
 };
 
 }  // namespace rcmsim::control
