@@ -22,6 +22,19 @@ void check(const std::optional<double>& limit, double measured, const char* key,
   m.expect_failures.emplace_back(buf);
 }
 
+void drift(JsonWriter& w, const char* key, const Drift& d) {
+  w.key(key).beginObject();
+  w.key("slope_m_per_s").value(d.slope);
+  if (d.has_ratio) {
+    w.key("end_over_start").value(d.end_over_start);
+  } else {
+    w.key("end_over_start").null();
+  }
+  w.key("window_s").value(d.window_s);
+  w.key("samples").value(static_cast<long long>(d.samples));
+  w.endObject();
+}
+
 void stats(JsonWriter& w, const char* key, const RunningStats& s, bool all) {
   w.key(key).beginObject();
   if (all) {
@@ -39,7 +52,7 @@ void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
   m.expect_failures.clear();
   m.expect_checked = e.rcm_error_max || e.rcm_error_rms || e.path_error_rms || e.path_error_std ||
                      e.path_error_max || e.trocar_force_max || e.path_progress_min ||
-                     e.admissible.has_value();
+                     e.admissible.has_value() || e.rcm_drift_slope_max || e.rcm_drift_ratio_max;
   check(e.rcm_error_max, m.rcm_error_m.max(), "rcm_error_max", "m", true, m);
   check(e.rcm_error_rms, m.rcm_error_m.rms(), "rcm_error_rms", "m", true, m);
   check(e.path_error_rms, m.path_error_m.rms(), "path_error_rms", "m", true, m);
@@ -49,6 +62,16 @@ void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
     check(e.trocar_force_max, m.trocar_force_n.max(), "trocar_force_max", "N", true, m);
   }
   check(e.path_progress_min, m.path_progress, "path_progress_min", "", false, m);
+  check(e.rcm_drift_slope_max, m.rcm_drift.slope, "rcm_drift_slope_max", "m/s", true, m);
+  if (e.rcm_drift_ratio_max) {
+    if (m.reached_insertion && !m.rcm_drift.has_ratio) {
+      m.expect_failures.emplace_back(
+          "rcm_drift_ratio_max: the insertion was too short (or its start error zero) for the "
+          "ratio");
+    } else {
+      check(e.rcm_drift_ratio_max, m.rcm_drift.end_over_start, "rcm_drift_ratio_max", "", true, m);
+    }
+  }
   if (e.admissible && *e.admissible != m.admissible()) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
@@ -89,6 +112,8 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("samples").value(static_cast<long long>(m.rcm_error_m.count()));
   stats(w, "rcm_error_m", m.rcm_error_m, true);
   stats(w, "path_error_m", m.path_error_m, true);
+  drift(w, "rcm_drift", m.rcm_drift);
+  drift(w, "path_drift", m.path_drift);
   if (m.has_trocar) {
     stats(w, "trocar_force_n", m.trocar_force_n, false);
     w.key("trocar_displacement_m").beginObject();
@@ -140,6 +165,15 @@ std::string metricsSummary(const RunMetrics& m) {
                 m.rcm_error_m.rms(), m.rcm_error_m.stddev(), m.path_error_m.max(),
                 m.path_error_m.rms(), m.path_error_m.stddev());
   s += buf;
+  if (m.reached_insertion) {
+    char ratio_rcm[32] = "-", ratio_path[32] = "-";
+    if (m.rcm_drift.has_ratio) std::snprintf(ratio_rcm, sizeof ratio_rcm, "%.3g", m.rcm_drift.end_over_start);
+    if (m.path_drift.has_ratio) std::snprintf(ratio_path, sizeof ratio_path, "%.3g", m.path_drift.end_over_start);
+    std::snprintf(buf, sizeof buf,
+                  "  drift     : RCM slope %.3g m/s, end/start %s; path slope %.3g m/s, end/start %s\n",
+                  m.rcm_drift.slope, ratio_rcm, m.path_drift.slope, ratio_path);
+    s += buf;
+  }
   if (m.has_trocar) {
     std::snprintf(buf, sizeof buf, "  trocar    : force max %.3g N, rms %.3g N; displacement max %.3g m\n",
                   m.trocar_force_n.max(), m.trocar_force_n.rms(), m.trocar_displacement_m.max());

@@ -148,6 +148,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   m.has_trocar = dynamic;
   m.limits_mode = scenario::toString(s.control.limits);
   control::CommandMonitor monitor(stack_->config().limits, s.control.period);
+  DriftSeries rcm_drift(s.control.period), path_drift(s.control.period);
 
   std::unique_ptr<TimeseriesWriter> csv;
   if (!opt.out_dir.empty()) csv = std::make_unique<TimeseriesWriter>(opt.out_dir + "/timeseries.csv");
@@ -194,6 +195,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
     if (in_insertion) {
       m.rcm_error_m.add(res.rcm_error_m);
       m.path_error_m.add(path_err);
+      rcm_drift.add(res.rcm_error_m);
+      path_drift.add(path_err);
       if (dynamic) {
         m.trocar_force_n.add(force);
         m.trocar_displacement_m.add(disp);
@@ -305,6 +308,8 @@ RunMetrics Runner::run(const RunOptions& opt) {
       if (!moving && res.qd_cmd.isZero(0.0)) break;
     }
   }
+  m.rcm_drift = rcm_drift.drift();
+  m.path_drift = path_drift.drift();
   m.max_velocity_ratio = monitor.ratios().velocity;
   m.max_acceleration_ratio = monitor.ratios().acceleration;
   m.max_jerk_ratio = monitor.ratios().jerk;

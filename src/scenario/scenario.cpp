@@ -168,6 +168,10 @@ void Scenario::validate() const {
   threshold("path_error_std", expect.path_error_std, "m");
   threshold("path_error_max", expect.path_error_max, "m");
   threshold("trocar_force_max", expect.trocar_force_max, "N");
+  if (expect.rcm_drift_slope_max) {
+    c.finite("expect.rcm_drift_slope_max", *expect.rcm_drift_slope_max, "m/s");
+  }
+  threshold("rcm_drift_ratio_max", expect.rcm_drift_ratio_max, "(ratio)");
   if (expect.path_progress_min) {
     c.inRange("expect.path_progress_min", *expect.path_progress_min, 0.0, 1.0, "(fraction)");
   }

@@ -243,7 +243,9 @@ void readExpect(const YamlContext& ctx, const YAML::Node& m, ExpectConfig& e) {
       {"rcm_error_max", &e.rcm_error_max},        {"rcm_error_rms", &e.rcm_error_rms},
       {"path_error_rms", &e.path_error_rms},      {"path_error_std", &e.path_error_std},
       {"path_error_max", &e.path_error_max},      {"trocar_force_max", &e.trocar_force_max},
-      {"path_progress_min", &e.path_progress_min}};
+      {"path_progress_min", &e.path_progress_min},
+      {"rcm_drift_slope_max", &e.rcm_drift_slope_max},
+      {"rcm_drift_ratio_max", &e.rcm_drift_ratio_max}};
   std::vector<std::string> names;
   for (const auto& f : fields) names.emplace_back(f.first);
   names.emplace_back("admissible");
@@ -252,9 +254,11 @@ void readExpect(const YamlContext& ctx, const YAML::Node& m, ExpectConfig& e) {
             [&](const YAML::Node& n) { e.admissible = readBool(ctx, n, "expect.admissible"); });
   for (const auto& f : fields) {
     const std::string key = f.first;
-    const char* unit = key == "trocar_force_max"    ? "N"
-                       : key == "path_progress_min" ? "fraction"
-                                                    : "m";
+    const char* unit = key == "trocar_force_max"      ? "N"
+                       : key == "path_progress_min"   ? "fraction"
+                       : key == "rcm_drift_slope_max" ? "m/s"
+                       : key == "rcm_drift_ratio_max" ? "ratio"
+                                                      : "m";
     ifPresent(m, f.first,
               [&](const YAML::Node& n) { *f.second = readDouble(ctx, n, "expect." + key, unit); });
   }

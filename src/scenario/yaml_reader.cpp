@@ -36,7 +36,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& allSectionK
         "turns", "points_per_turn"}},
       {"expect",
        {"rcm_error_max", "rcm_error_rms", "path_error_rms", "path_error_std", "path_error_max",
-        "trocar_force_max", "path_progress_min", "admissible"}},
+        "trocar_force_max", "path_progress_min", "admissible", "rcm_drift_slope_max",
+        "rcm_drift_ratio_max"}},
   };
   return keys;
 }

@@ -191,7 +191,7 @@ output:
   free_camera: {lookat: [0.5, 0.1, 0.2], distance: 0.6, azimuth: 90, elevation: -30}
   log_every: 10
 expect: {rcm_error_rms: 1e-5, path_error_max: 2e-4, trocar_force_max: 1.5, path_progress_min: 0.99,
-         admissible: true}
+         admissible: true, rcm_drift_slope_max: -1e-7, rcm_drift_ratio_max: 1.5}
 path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_turn: 16}
 )";
   const Scenario s = loadScenarioFromString(yaml, "all.yaml");
@@ -220,6 +220,10 @@ path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_tur
   EXPECT_DOUBLE_EQ(s.robot.jerk_limits[1], 20.0);
   ASSERT_TRUE(s.expect.admissible);
   EXPECT_TRUE(*s.expect.admissible);
+  ASSERT_TRUE(s.expect.rcm_drift_slope_max);
+  EXPECT_DOUBLE_EQ(*s.expect.rcm_drift_slope_max, -1e-7);  // a slope bound may be negative
+  ASSERT_TRUE(s.expect.rcm_drift_ratio_max);
+  EXPECT_DOUBLE_EQ(*s.expect.rcm_drift_ratio_max, 1.5);
 }
 
 // ---- malformed fixtures: one line naming the file and the key path ---------------------------

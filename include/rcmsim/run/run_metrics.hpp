@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "rcmsim/run/drift_series.hpp"
 #include "rcmsim/run/running_stats.hpp"
 #include "rcmsim/scenario/scenario.hpp"
 
@@ -33,6 +34,8 @@ struct RunMetrics {
   double path_progress{0.0};         ///< 1, fraction of the path's arc length reached
   RunningStats rcm_error_m;          ///< m, incision point to shaft axis line
   RunningStats path_error_m;         ///< m, tip to reference polyline
+  Drift rcm_drift;                   ///< drift of the RCM error over the insertion (slope m/s)
+  Drift path_drift;                  ///< drift of the path error over the insertion (slope m/s)
   RunningStats trocar_force_n;       ///< N, tool-on-trocar contact force (dynamic only)
   RunningStats trocar_displacement_m;  ///< m, trocar from rest (dynamic only)
   bool has_trocar{false};            ///< dynamic mode: trocar statistics are meaningful

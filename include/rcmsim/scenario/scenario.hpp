@@ -153,6 +153,8 @@ struct ExpectConfig {
   std::optional<double> trocar_force_max;   // N
   std::optional<double> path_progress_min;  // 1, fraction of the path length in [0, 1]
   std::optional<bool> admissible;           // the command respected every limit (true)
+  std::optional<double> rcm_drift_slope_max;  // m/s, least-squares slope of the RCM error
+  std::optional<double> rcm_drift_ratio_max;  // 1, RMS last tenth / RMS first tenth
 };
 
 /// One simulation run. Every field has its default; only `path` is required in a file.
