@@ -40,6 +40,15 @@ Usage:
                               [--width PX --height PX]
       Draws one sweep.csv column as a heatmap over two swept keys (default: the two axes);
       *_m columns in um, failed points grey, log colours when values span >= 100x.
+  rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]
+                      [--jobs N]
+      Runs every scenario under the files or folders (*.yaml) as a regression suite: a case
+      passes when its run completes, meets its `expect` and, with --baseline, none of RCM
+      max/RMS, path RMS, RCM drift slope/ratio, force max grew beyond the tolerance over
+      DIR/<name>/metrics.json. Prints a table; --junit writes a JUnit XML report. Outputs go to
+      --out (default runs/test/<name>/). Exit 0 when every case passed, else the worst case's.
+  rcmsim baseline PATH... --out DIR [--jobs N]
+      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline.
   rcmsim info
       Prints a summary of the default simulated world.
   rcmsim --help | --version
@@ -94,7 +103,9 @@ int runCommandLine(int argc, char** argv) {
     if (cmd == "sweep") return sweepCommand(args);
     if (cmd == "sweep-merge") return sweepMergeCommand(args);
     if (cmd == "sweep-plot") return sweepPlotCommand(args);
-    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, sweep-plot, info; see --help)");
+    if (cmd == "test") return testCommand(args);
+    if (cmd == "baseline") return baselineCommand(args);
+    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, sweep-plot, test, baseline, info; see --help)");
     return run::toInt(run::ExitCode::kUsage);
   } catch (const std::exception& e) {
     printError(e.what());

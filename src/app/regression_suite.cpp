@@ -1,0 +1,290 @@
+#include "rcmsim/app/regression_suite.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "rcmsim/run/atomic_file.hpp"
+#include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/run/json_reader.hpp"
+#include "rcmsim/run/model_paths.hpp"
+#include "rcmsim/run/runner.hpp"
+#include "rcmsim/scenario/scenario_loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rcmsim::app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmt(double x) {
+  if (!std::isfinite(x)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+std::vector<double> metricValues(const run::FlatJson& j) {
+  std::vector<double> v;
+  for (const SuiteMetric& m : suiteMetrics()) v.push_back(j.number(m.key).value_or(kNaN));
+  return v;
+}
+
+// compares one case with its baseline; appends the failures
+void compare(SuiteCase& c, double tolerance) {
+  for (std::size_t i = 0; i < suiteMetrics().size(); ++i) {
+    const SuiteMetric& m = suiteMetrics()[i];
+    const double base = c.baseline[i], now = c.values[i];
+    if (!std::isfinite(base)) continue;  // not measured in the baseline (kinematic: no force)
+    char buf[256];
+    if (!std::isfinite(now)) {
+      std::snprintf(buf, sizeof buf, "%s: baseline %.6g %s, not measured now", m.label, base,
+                    m.unit);
+      c.failures.emplace_back(buf);
+      continue;
+    }
+    const double limit = base + tolerance * std::abs(base);
+    if (now > limit) {
+      std::snprintf(
+          buf, sizeof buf, "%s: baseline %.6g %s, now %.6g %s (+%.3g %%, tolerance %.3g %%)",
+          m.label, base, m.unit, now, m.unit,
+          base != 0.0 ? 100.0 * (now - base) / std::abs(base) : INFINITY, 100.0 * tolerance);
+      c.failures.emplace_back(buf);
+    }
+  }
+}
+
+SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::string& model_dir) {
+  SuiteCase c;
+  c.file = file;
+  c.values.assign(suiteMetrics().size(), kNaN);
+  c.baseline.assign(suiteMetrics().size(), kNaN);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const scenario::Scenario s = scenario::loadScenario(file);
+    c.name = s.name;
+    const std::string dir = opt.out_dir + "/" + s.name;
+    run::Runner runner(s, model_dir);
+    fs::create_directories(dir);
+    run::RunOptions ro;
+    if (opt.timeseries) ro.out_dir = dir;
+    const run::RunMetrics m = runner.run(ro);
+    const std::string json = run::metricsToJson(m);
+    run::writeFileAtomically(dir + "/metrics.json", json);
+    // the values compared are the ones written (17 digits: the same bits read back)
+    c.values = metricValues(run::FlatJson::parse(json, dir + "/metrics.json"));
+    if (!m.completed) {
+      c.status = run::toInt(run::ExitCode::kAborted);
+      c.failures.push_back("aborted: " + m.abort_reason);
+    } else if (!m.expect_failures.empty()) {
+      c.status = run::toInt(run::ExitCode::kExpectFailed);
+      for (const auto& f : m.expect_failures) c.failures.push_back("expect " + f);
+    }
+  } catch (const std::exception& e) {
+    c.status = run::toInt(run::ExitCode::kBadInput);
+    c.failures.emplace_back(e.what());
+  }
+  if (c.name.empty()) c.name = fs::path(file).stem().string();
+  if (!opt.baseline_dir.empty() && c.status != run::toInt(run::ExitCode::kBadInput)) {
+    const std::string base = opt.baseline_dir + "/" + c.name + "/metrics.json";
+    if (!fs::exists(base)) {
+      c.failures.push_back("no baseline: " + base + " does not exist");
+    } else {
+      try {
+        c.baseline = metricValues(run::FlatJson::readFile(base));
+        compare(c, opt.tolerance);
+      } catch (const std::exception& e) {
+        c.failures.emplace_back(e.what());
+      }
+    }
+  }
+  c.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return c;
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string r;
+  for (char ch : s) {
+    switch (ch) {
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      case '\'':
+        r += "&apos;";
+        break;
+      default:
+        // control characters other than tab and newline are not allowed in XML 1.0
+        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n') {
+          r += ' ';
+        } else {
+          r += ch;
+        }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+const std::vector<SuiteMetric>& suiteMetrics() {
+  static const std::vector<SuiteMetric> m = {
+      {"insertion.rcm_error_m.max", "rcm_max", "m"},
+      {"insertion.rcm_error_m.rms", "rcm_rms", "m"},
+      {"insertion.path_error_m.rms", "path_rms", "m"},
+      {"insertion.rcm_drift.slope_m_per_s", "rcm_drift_slope", "m/s"},
+      {"insertion.rcm_drift.end_over_start", "rcm_drift_ratio", ""},
+      {"insertion.trocar_force_n.max", "force_max", "N"},
+  };
+  return m;
+}
+
+std::vector<std::string> collectScenarioFiles(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<std::string> here;
+      for (const auto& e : fs::directory_iterator(p)) {
+        if (e.is_regular_file() && e.path().extension() == ".yaml")
+          here.push_back(e.path().string());
+      }
+      if (here.empty()) throw std::invalid_argument(p + ": no scenario (*.yaml) in this folder");
+      std::sort(here.begin(), here.end());
+      files.insert(files.end(), here.begin(), here.end());
+    } else if (fs::is_regular_file(p, ec)) {
+      files.push_back(p);
+    } else {
+      throw std::invalid_argument(p + ": no such scenario file or folder");
+    }
+  }
+  return files;
+}
+
+std::vector<SuiteCase> runSuite(const SuiteOptions& opt) {
+  const std::vector<std::string> files = collectScenarioFiles(opt.paths);
+  // names must be unique: each case owns out_dir/<name>/
+  std::map<std::string, std::string> seen;
+  for (const std::string& f : files) {
+    std::string name;
+    try {
+      name = scenario::loadScenario(f).name;
+    } catch (const std::exception&) {
+      continue;  // reported as a failing case
+    }
+    const auto [it, fresh] = seen.emplace(name, f);
+    if (!fresh) {
+      throw std::invalid_argument(f + ": name '" + name + "' is also the name of " + it->second +
+                                  " (each scenario of a suite needs its own name)");
+    }
+  }
+  const std::string model_dir = opt.model_dir.empty() ? run::findModelDir() : opt.model_dir;
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs =
+      std::max(1, std::min<int>(opt.jobs > 0 ? opt.jobs : hw, static_cast<int>(files.size())));
+  std::vector<SuiteCase> cases(files.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= files.size()) return;
+      cases[i] = runCase(files[i], opt, model_dir);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  return cases;
+}
+
+std::string junitReport(const std::vector<SuiteCase>& cases) {
+  long long failures = 0, errors = 0;
+  double total = 0.0;
+  for (const SuiteCase& c : cases) {
+    if (c.status == run::toInt(run::ExitCode::kBadInput)) {
+      ++errors;
+    } else if (!c.passed()) {
+      ++failures;
+    }
+    total += c.time_s;
+  }
+  char buf[256];
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  std::snprintf(buf, sizeof buf,
+                "<testsuites tests=\"%zu\" failures=\"%lld\" errors=\"%lld\" time=\"%.3f\">\n",
+                cases.size(), failures, errors, total);
+  x += buf;
+  std::snprintf(buf, sizeof buf,
+                "  <testsuite name=\"rcmsim\" tests=\"%zu\" failures=\"%lld\" errors=\"%lld\" "
+                "skipped=\"0\" time=\"%.3f\">\n",
+                cases.size(), failures, errors, total);
+  x += buf;
+  for (const SuiteCase& c : cases) {
+    std::snprintf(buf, sizeof buf, "%.3f", c.time_s);
+    x += "    <testcase classname=\"rcmsim.scenarios\" name=\"" + xmlEscape(c.name) + "\" file=\"" +
+         xmlEscape(c.file) + "\" time=\"" + buf + "\"";
+    if (c.passed()) {
+      x += "/>\n";
+      continue;
+    }
+    x += ">\n";
+    const bool error = c.status == run::toInt(run::ExitCode::kBadInput);
+    std::string text;
+    for (const auto& f : c.failures) text += f + "\n";
+    x += std::string("      <") + (error ? "error" : "failure") + " message=\"" +
+         xmlEscape(c.failures.front()) + "\" type=\"" +
+         (error           ? "bad_input"
+          : c.status == 3 ? "aborted"
+                          : "regression") +
+         "\">" + xmlEscape(text) + "</" + (error ? "error" : "failure") + ">\n";
+    x += "    </testcase>\n";
+  }
+  x += "  </testsuite>\n</testsuites>\n";
+  return x;
+}
+
+std::string suiteTable(const std::vector<SuiteCase>& cases, bool with_baseline) {
+  std::string t;
+  char buf[512];
+  std::size_t w = 8;
+  for (const SuiteCase& c : cases) w = std::max(w, c.name.size());
+  std::snprintf(buf, sizeof buf, "%-*s  %-6s", static_cast<int>(w), "scenario", "status");
+  t += buf;
+  const int cell = with_baseline ? 23 : 15;  // "value (baseline)" or "value"
+  for (const SuiteMetric& m : suiteMetrics()) {
+    std::snprintf(buf, sizeof buf, "  %-*s", cell, m.label);
+    t += buf;
+  }
+  t += "\n";
+  for (const SuiteCase& c : cases) {
+    std::snprintf(buf, sizeof buf, "%-*s  %-6s", static_cast<int>(w), c.name.c_str(),
+                  c.passed() ? "pass" : "FAIL");
+    t += buf;
+    for (std::size_t i = 0; i < suiteMetrics().size(); ++i) {
+      std::string text = fmt(c.values[i]);
+      if (with_baseline) text += " (" + fmt(c.baseline[i]) + ")";
+      std::snprintf(buf, sizeof buf, "  %-*s", cell, text.c_str());
+      t += buf;
+    }
+    t += "\n";
+  }
+  return t;
+}
+
+}  // namespace rcmsim::app
