@@ -37,7 +37,9 @@ CommandLimits commandLimitsFor(const ArmModel& arm, const JointVector& accelerat
 double brakingRate(double distance, double decel, double dt) {
   if (!(distance > 0.0)) return 0.0;
   if (!std::isfinite(decel)) return distance / dt;
-  return decel * (std::sqrt(dt * dt + 2.0 * distance / decel) - dt);
+  // decel (sqrt(dt^2 + 2 d / decel) - dt), written without the cancellation that makes it 0
+  // for distances far below decel dt^2 (then it is d / dt, and a goal that close is reached)
+  return 2.0 * distance / (dt + std::sqrt(dt * dt + 2.0 * distance / decel));
 }
 
 const char* toString(LimitMode mode) {

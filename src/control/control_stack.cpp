@@ -55,6 +55,8 @@ void ControlStack::reset() {
   follower_.reset();
   limiter_.reset();
   scaling_.reset();
+  handover_scale_.reset();
+  start_handover_ = false;
   corner_.reset();
 }
 
@@ -70,6 +72,7 @@ void ControlStack::hold(ControlStatus status, ControlStepResult& out) {
   if (enforce()) {
     // the secondary task restarts from rest; the net brings the arm to a stop within the limits
     scaling_.reset();
+    handover_scale_.reset();
     out.limited = limiter_.limit(out.qd_cmd, out.qd_cmd);
   }
 }
@@ -164,9 +167,22 @@ void ControlStack::limitedTwist(ControlStepResult& out) const {
   out.twist_E.noalias() = J_E_ * out.qd_cmd;
 }
 
-void ControlStack::commandScaled(const JointVector& f, const JointVector& g, double target,
+void ControlStack::commandScaled(const JointVector& f_task, const JointVector& g, double target,
                                  ControlStepResult& out) {
   const double dt = config_.period;
+  // a phase switch does not stop the secondary motion in one step: what the new phase's first
+  // command leaves out of the last one (the approach's motion, the path's last tangential and
+  // return-to-path terms) fades out at the limits
+  if (start_handover_) {
+    start_handover_ = false;
+    handover_ = limiter_.lastCommand() - f_task;
+    handover_scale_.hold(1.0);
+  }
+  JointVector f = f_task;
+  if (handover_scale_.sigma() > 0.0) {
+    const ScaleRateBounds hb = scaleRateBounds(handover_, config_.limits, config_.limit_margin);
+    f.noalias() += handover_scale_.update(0.0, hb, dt) * handover_;
+  }
   const ScaleRateBounds rb = secondaryRateBounds(g);
   double sigma = scaling_.update(target, rb, dt);
   // the feedback's own change of f and g: keep the step inside the limits if a sigma can
@@ -253,6 +269,7 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   if (phase_ == Phase::Approach && out.tip_to_incision_m < config_.approach_tolerance) {
     phase_ = Phase::Insertion;
     scaling_.reset();  // the path starts from rest
+    start_handover_ = enforce();
   }
   bool insertion_twist = false;
   Eigen::Vector3d v_fixed_W = Eigen::Vector3d::Zero();  // beta d, not time-scaled
@@ -270,6 +287,7 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
     out.path_error_m = path_out_.projection.distance;
     if (path_out_.at_end) {
       phase_ = Phase::Done;
+      start_handover_ = enforce();  // the path's last command fades out too
     } else {
       out.v_t_W = path_out_.v_t_W;
       if (enforce()) {

@@ -131,6 +131,7 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("max_jerk_ratio").value(m.max_jerk_ratio);
   w.key("limited_steps").value(m.limited_steps);
   w.key("stop_steps").value(m.stop_steps);
+  w.key("settle_steps").value(m.settle_steps);
   w.key("admissible").value(m.admissible());
   w.endObject();
   w.key("expect").beginObject();

@@ -171,6 +171,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   long long k = 0;
   double t = 0.0;
   bool stopping = false;
+  long long settle_steps = 0;
   for (;; ++k) {
     t = static_cast<double>(k) * period;
     q = dynamic ? dynamic_->q() : kinematic_->q();
@@ -192,7 +193,9 @@ RunMetrics Runner::run(const RunOptions& opt) {
     const double path_err = in_insertion ? res.path_error_m : kNaN;
     const double force = dynamic ? dynamic_->trocarContactForce() : kNaN;
     const double disp = dynamic ? dynamic_->trocarDisplacement() : kNaN;
-    if (in_insertion) {
+    // the steps that settle the arm after the path's end are recorded and their commands
+    // measured, but they are not part of the insertion's statistics
+    if (in_insertion && settle_steps == 0) {
       m.rcm_error_m.add(res.rcm_error_m);
       m.path_error_m.add(path_err);
       rcm_drift.add(res.rcm_error_m);
@@ -251,7 +254,10 @@ RunMetrics Runner::run(const RunOptions& opt) {
       stopping = true;
       break;
     }
-    if (res.phase == control::Phase::Done) {
+    // at the path's end the run goes on while the controller fades the path's last motion out
+    // (enforce: within the limits, at most 2 s), then ends
+    if (res.phase == control::Phase::Done &&
+        (!stack_->settling() || ++settle_steps > static_cast<long long>(2.0 / period))) {
       m.end_reason = "path_end";
       break;
     }
@@ -308,6 +314,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
       if (!moving && res.qd_cmd.isZero(0.0)) break;
     }
   }
+  m.settle_steps = settle_steps;
   m.rcm_drift = rcm_drift.drift();
   m.path_drift = path_drift.drift();
   m.max_velocity_ratio = monitor.ratios().velocity;
@@ -320,7 +327,9 @@ RunMetrics Runner::run(const RunOptions& opt) {
   m.plant_wall_time_s = std::chrono::duration<double>(plant_time).count();
   m.control_steps = k + 1;
   m.sim_time_s = t;
-  m.insertion_duration_s = in_insertion ? t - t_insertion_start : 0.0;
+  // the insertion ends at the path's end, before the settle steps
+  m.insertion_duration_s =
+      in_insertion ? t - t_insertion_start - static_cast<double>(settle_steps) * period : 0.0;
   m.completed = m.abort_reason.empty();
   if (!m.completed) m.end_reason = "abort";
   evaluateExpect(s.expect, m);

@@ -39,6 +39,22 @@ TEST(SpeedScaling, ReachesTheTargetWithBoundedRateAndAcceleration) {
   EXPECT_NEAR(sigma.back(), 0.25, 1e-9);
 }
 
+TEST(SpeedScaling, ReachesItsTargetExactly) {
+  // the braking rate near the target must not round to zero (it did, 1e-17 short, for ever)
+  SpeedScaling s;
+  s.hold(1.0);
+  const ScaleRateBounds b{1875.0, 937500.0};
+  int k = 0;
+  while (s.sigma() != 0.0 && k < 100) {
+    s.update(0.0, b, 0.001);
+    ++k;
+  }
+  EXPECT_EQ(s.sigma(), 0.0);
+  EXPECT_LT(k, 20);
+  EXPECT_GT(brakingRate(1e-17, 937500.0, 0.001), 0.0);
+  EXPECT_NEAR(brakingRate(1e-17, 937500.0, 0.001), 1e-14, 1e-20);  // d / dt for tiny d
+}
+
 TEST(SpeedScaling, UnboundedRatesFollowTheTargetAtOnce) {
   SpeedScaling s;
   const double inf = std::numeric_limits<double>::infinity();

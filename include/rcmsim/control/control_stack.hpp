@@ -110,6 +110,8 @@ class ControlStack {
   /// aborted): qd_cmd is the safety net's output towards zero; phase and geometry are not
   /// updated. Returns true while the command is not yet zero.
   bool brake(ControlStepResult& out);
+  /// True while a phase switch's last motion is still being faded out (Enforce).
+  bool settling() const { return start_handover_ || handover_scale_.sigma() > 0.0; }
   /// Returns the alignment data of the last step (flange frame).
   const AlignmentTaskData& alignment() const { return align_; }
 
@@ -118,7 +120,7 @@ class ControlStack {
   // enforce mode: sigma target from the vertices and the end ahead of the projection
   double cornerTarget(const PathProjection& pr, const JointVector& g, double& w_next);
   // enforce mode: sigma for qd = f + sigma g, the command, the safety net
-  void commandScaled(const JointVector& f, const JointVector& g, double target,
+  void commandScaled(const JointVector& f_task, const JointVector& g, double target,
                      ControlStepResult& out);
   void limitedTwist(ControlStepResult& out) const;
   ScaleRateBounds secondaryRateBounds(const JointVector& g) const;
@@ -140,6 +142,9 @@ class ControlStack {
   DampedInverse inverse_{};
   RateLimiter limiter_;
   SpeedScaling scaling_{};
+  SpeedScaling handover_scale_{};  // fades the last approach command's secondary part out
+  JointVector handover_{JointVector::Zero()};
+  bool start_handover_{false};
   CornerPlan corner_;
   Eigen::Matrix<double, kArmDof, 3> M_W_{Eigen::Matrix<double, kArmDof, 3>::Zero()};  // tip
   // velocity (world) to joint velocity through the insertion task, N and J#

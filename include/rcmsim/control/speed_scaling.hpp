@@ -38,6 +38,11 @@ class SpeedScaling {
   }
   /// Advances one period dt (s) towards target (clamped to [0, 1]) and returns sigma.
   double update(double target, const ScaleRateBounds& bounds, double dt);
+  /// Sets sigma (clamped to [0, 1]) at rest.
+  void hold(double sigma) {
+    sigma_ = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
+    rate_ = 0.0;
+  }
   /// Overrides the state when a later stage had to change sigma (rate from the change).
   void override(double sigma, double dt);
   /// The scale and its rate (1/s).

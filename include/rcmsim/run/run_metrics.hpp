@@ -46,6 +46,7 @@ struct RunMetrics {
   double max_jerk_ratio{0.0};          ///< 1, max |j| / limit, j = (a_k - a_k-1) / period
   long long limited_steps{0};          ///< steps where the safety net changed the command
   long long stop_steps{0};             ///< steps of the controlled stop after an abort
+  long long settle_steps{0};           ///< steps after the path's end that fade its motion out
   /// All three ratios <= 1.
   bool admissible() const {
     return max_velocity_ratio <= 1.0 + 1e-9 && max_acceleration_ratio <= 1.0 + 1e-9 &&
