@@ -77,6 +77,9 @@ struct ControlStepResult {
 /// path's vertices and end are planned ahead (CornerPlan), the approach's tip and angular speeds
 /// are capped and ramped from rest, and a per-joint RateLimiter is the safety net that catches
 /// what is left (holds, guards, the feedback's own jumps); out.limited counts its interventions.
+/// At a phase switch the part of the last command that the new phase leaves out fades out at the
+/// limits (settling() is true meanwhile), so that neither the approach's end nor the path's end
+/// is a step of the command.
 /// The alignment task (f) is never scaled for the sake of the secondary task. The path must start at
 /// the incision point and enter along the tool axis (the tip cannot move sideways at the pivot).
 /// step() allocates nothing.
