@@ -26,7 +26,10 @@ path:
   type: csv
   corner_radius: 0.003           # m, corners rounded with 3 mm arcs (a sharp corner jolts the arm)
   file: csv_path.csv             # relative to this file's folder; header line and '#' allowed
-expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m
-  path_error_rms: 5.0e-5         # m
+  path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 2.3e-5          # m, measured 1.47e-05
+  rcm_error_rms: 2.6e-6          # m, measured 1.67e-06
+  path_error_rms: 7.9e-6         # m, measured 5.21e-06

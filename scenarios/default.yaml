@@ -98,7 +98,10 @@ path:
     - [0.000170, 0.015932, -0.039542]
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
-expect:                          # thresholds this run must meet (exit 4 otherwise)
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m, largest RCM error during insertion
-  path_error_rms: 2.6e-5         # m, RMS path-following error during insertion
+  path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 6.1e-6          # m, measured 4.04e-06
+  rcm_error_rms: 9.0e-7          # m, measured 5.95e-07
+  path_error_rms: 7.8e-6         # m, measured 5.2e-06

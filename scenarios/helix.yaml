@@ -31,7 +31,10 @@ path:
   pitch: 0.004                   # m per turn, descent per turn
   turns: 2                       # number of turns
   points_per_turn: 64            # polyline points per turn
-expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m
-  path_error_rms: 5.0e-5         # m
+  path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 2.3e-5          # m, measured 1.52e-05
+  rcm_error_rms: 3.5e-6          # m, measured 2.31e-06
+  path_error_rms: 9.5e-6         # m, measured 6.3e-06

@@ -35,7 +35,10 @@ path:
     - [0.004, 0.002, -0.040]
     - [0.006, 0.006, -0.050]
     - [0.003, 0.008, -0.060]
-expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m
-  path_error_rms: 5.0e-5         # m
+  path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 3.9e-6          # m, measured 2.58e-06
+  rcm_error_rms: 4.5e-7          # m, measured 2.97e-07
+  path_error_rms: 7.1e-6         # m, measured 4.68e-06

@@ -20,8 +20,10 @@ path:
     - [-0.002, 0.000, -0.024]
     - [0.003, -0.002, -0.022]
     - [0.003, 0.003, -0.027]
-expect:                          # thresholds this run must meet (exit 4 otherwise)
-  admissible: true               # every command within the velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m, largest RCM error during insertion
-  path_error_rms: 2.6e-5         # m, RMS path-following error during insertion
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
+  admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 2.4e-5          # m, measured 1.54e-05
+  rcm_error_rms: 6.0e-6          # m, measured 3.94e-06
+  path_error_rms: 7.9e-6         # m, measured 5.26e-06

@@ -40,7 +40,11 @@ path:
     - [-0.006, 0.009, -0.034]
     - [-0.007, 0.002, -0.039]
     - [-0.002, -0.003, -0.043]
-expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m
-  path_error_rms: 5.0e-5         # m
+  path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 9.4e-6          # m, measured 6.22e-06
+  rcm_error_rms: 1.8e-6          # m, measured 1.2e-06
+  path_error_rms: 8.1e-6         # m, measured 5.39e-06
+  trocar_force_max: 0.41         # N, measured 0.271

@@ -37,7 +37,10 @@ path:
     - [0.000, 0.012, -0.032]
     - [-0.004, 0.008, -0.038]
     - [-0.005, 0.003, -0.044]
-expect:                          # thresholds (exit 4 when missed); to be measured by the lead
+expect:                          # exit 4 when missed; each band is 1.5x the value measured
+                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
-  rcm_error_max: 5.0e-5          # m
-  path_error_rms: 5.0e-5         # m
+  path_progress_min: 1.0         # the whole path is followed
+  rcm_error_max: 1.1e-5          # m, measured 7.08e-06
+  rcm_error_rms: 3.0e-6          # m, measured 1.96e-06
+  path_error_rms: 7.8e-6         # m, measured 5.19e-06

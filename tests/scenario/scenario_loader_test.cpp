@@ -43,8 +43,13 @@ TEST(ShippedScenarios, EveryFileLoadsAndFitsTheArm) {
     ASSERT_NO_THROW(s = loadScenario(entry.path().string()));
     EXPECT_NO_THROW(validateAgainstArm(s, arm));
     EXPECT_TRUE(names.insert(s.name).second) << "duplicate name " << s.name;
-    // every shipped scenario states the two thresholds every run is measured against
+    // every shipped scenario states the thresholds every run is measured against: an RCM
+    // bound, the whole path, and commands within the arm's limits
     EXPECT_TRUE(s.expect.rcm_error_max.has_value());
+    ASSERT_TRUE(s.expect.path_progress_min.has_value());
+    EXPECT_EQ(*s.expect.path_progress_min, 1.0);
+    ASSERT_TRUE(s.expect.admissible.has_value());
+    EXPECT_TRUE(*s.expect.admissible);
     const std::vector<Eigen::Vector3d> p_R = pathPointsTrocar(s);
     EXPECT_GE(polylineLength(p_R), 0.040);
     // paths enter straight along -z first
@@ -70,8 +75,9 @@ TEST(ShippedScenarios, PaperReplicationHasThePapersSettings) {
   EXPECT_DOUBLE_EQ(s.control.v_tissue, 0.003);
   EXPECT_DOUBLE_EQ(s.control.approach_tolerance, 1e-4);
   ASSERT_TRUE(s.expect.path_error_std && s.expect.rcm_error_max);
-  EXPECT_DOUBLE_EQ(*s.expect.path_error_std, 2.6e-5);
-  EXPECT_DOUBLE_EQ(*s.expect.rcm_error_max, 1e-6);
+  // the shipped bands are no looser than the paper's targets
+  EXPECT_LE(*s.expect.path_error_std, 2.6e-5);
+  EXPECT_LE(*s.expect.rcm_error_max, 1e-6);
   const std::vector<Eigen::Vector3d> p_R = pathPointsTrocar(s);
   const double length = polylineLength(p_R);
   EXPECT_GE(length, 0.040);
@@ -88,8 +94,9 @@ TEST(ShippedScenarios, DefaultIsDynamicAtOneKilohertz) {
   EXPECT_DOUBLE_EQ(s.control.period, 0.001);
   EXPECT_DOUBLE_EQ(s.physics.timestep, 0.001);
   ASSERT_TRUE(s.expect.rcm_error_max && s.expect.path_error_rms);
-  EXPECT_DOUBLE_EQ(*s.expect.rcm_error_max, 5e-5);
-  EXPECT_DOUBLE_EQ(*s.expect.path_error_rms, 2.6e-5);
+  // the shipped bands are no looser than the targets (RCM 50 um, path RMS 26 um)
+  EXPECT_LE(*s.expect.rcm_error_max, 5e-5);
+  EXPECT_LE(*s.expect.path_error_rms, 2.6e-5);
   EXPECT_EQ(s.path.type, PathType::kPolyline);
   // 3D: the path leaves the z axis in both x and y
   double max_x = 0.0, max_y = 0.0;
