@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
 #include "rcmsim/run/json_reader.hpp"
@@ -74,6 +75,7 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
     const std::string dir = opt.out_dir + "/" + s.name;
     run::Runner runner(s, model_dir);
     fs::create_directories(dir);
+    clearOwnedOutputs(dir);
     run::RunOptions ro;
     if (opt.timeseries) ro.out_dir = dir;
     const run::RunMetrics m = runner.run(ro);

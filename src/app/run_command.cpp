@@ -87,7 +87,10 @@ int runCommand(const Args& raw) {
     const scenario::Scenario s = loadScenarioArgs(scenario_path, a.all("--param"));
     video = (s.output.video || a.has("--video")) && !a.has("--no-video");
     plots = s.output.plots && !a.has("--no-plots");
-    if (!a.value("--max-time").empty()) max_time = parseDouble(a.value("--max-time"), "--max-time");
+    if (!a.value("--max-time").empty()) {
+      max_time = parseDouble(a.value("--max-time"), "--max-time");
+      if (!(*max_time > 0.0)) throw UsageError("--max-time " + a.value("--max-time") + " must be > 0 s");
+    }
     out_dir = a.value("--out", "runs/" + s.name);
     checkOutputFolderUsable(out_dir);
     runner = std::make_unique<run::Runner>(s, a.value("--model-dir"));
@@ -104,8 +107,9 @@ int runCommand(const Args& raw) {
   const scenario::Scenario& s = runner->scenario();
   try {
     fs::create_directories(out_dir);
+    clearOwnedOutputs(out_dir);
   } catch (const std::exception& e) {
-    printError(out_dir + ": cannot create the output folder (" + e.what() + ")");
+    printError(out_dir + ": cannot prepare the output folder (" + e.what() + ")");
     return run::toInt(run::ExitCode::kBadInput);
   }
 

@@ -35,4 +35,14 @@ void checkOutputFolderUsable(const std::string& dir) {
   }
 }
 
+void clearOwnedOutputs(const std::string& dir) {
+  // only the files a run writes; anything else the user keeps there stays
+  for (const char* name : {"metrics.json", "timeseries.csv", "timeseries.csv.tmp", "errors.png",
+                           "path.png", "video.mp4"}) {
+    std::error_code ec;
+    fs::remove(fs::path(dir) / name, ec);
+    if (ec) throw std::runtime_error(dir + "/" + name + ": cannot remove the old output (" + ec.message() + ")");
+  }
+}
+
 }  // namespace rcmsim::app

@@ -23,6 +23,10 @@ void check(const std::optional<double>& limit, double measured, const char* key,
 }
 
 void drift(JsonWriter& w, const char* key, const Drift& d) {
+  if (d.samples < 2) {
+    w.key(key).null();
+    return;
+  }
   w.key(key).beginObject();
   w.key("slope_m_per_s").value(d.slope);
   if (d.has_ratio) {
@@ -36,6 +40,10 @@ void drift(JsonWriter& w, const char* key, const Drift& d) {
 }
 
 void stats(JsonWriter& w, const char* key, const RunningStats& s, bool all) {
+  if (s.count() == 0) {  // never measured: null, not a false zero
+    w.key(key).null();
+    return;
+  }
   w.key(key).beginObject();
   if (all) {
     w.key("mean").value(s.mean());
@@ -102,19 +110,27 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("plant_wall_time_s").value(m.plant_wall_time_s);
   w.key("control_steps").value(m.control_steps);
   w.key("approach").beginObject();
-  w.key("duration_s").value(m.approach_duration_s);
+  if (m.reached_insertion) {
+    w.key("duration_s").value(m.approach_duration_s);
+  } else {
+    w.key("duration_s").null();  // the approach never ended
+  }
   w.key("final_tip_to_incision_m").value(m.approach_final_tip_to_incision_m);
   w.key("completed").value(m.reached_insertion);
   w.endObject();
   w.key("insertion").beginObject();
-  w.key("duration_s").value(m.insertion_duration_s);
+  if (m.reached_insertion) {
+    w.key("duration_s").value(m.insertion_duration_s);
+  } else {
+    w.key("duration_s").null();
+  }
   w.key("path_progress").value(m.path_progress);
   w.key("samples").value(static_cast<long long>(m.rcm_error_m.count()));
   stats(w, "rcm_error_m", m.rcm_error_m, true);
   stats(w, "path_error_m", m.path_error_m, true);
   drift(w, "rcm_drift", m.rcm_drift);
   drift(w, "path_drift", m.path_drift);
-  if (m.has_trocar) {
+  if (m.has_trocar && m.trocar_force_n.count() > 0) {
     stats(w, "trocar_force_n", m.trocar_force_n, false);
     w.key("trocar_displacement_m").beginObject();
     w.key("max").value(m.trocar_displacement_m.max());
@@ -155,17 +171,33 @@ std::string metricsSummary(const RunMetrics& m) {
                 m.sim_time_s, m.wall_time_s, m.realtimeFactor(),
                 m.wall_time_s > 0.0 ? 100.0 * m.plant_wall_time_s / m.wall_time_s : 0.0);
   s += buf;
-  std::snprintf(buf, sizeof buf, "  approach : %.3f s, final tip-to-incision %.3g m\n",
-                m.approach_duration_s, m.approach_final_tip_to_incision_m);
-  s += buf;
-  std::snprintf(buf, sizeof buf,
-                "  insertion: %.3f s, path progress %.1f %%\n"
-                "  RCM error : max %.3g m, rms %.3g m, std %.3g m\n"
-                "  path error: max %.3g m, rms %.3g m, std %.3g m\n",
-                m.insertion_duration_s, 100.0 * m.path_progress, m.rcm_error_m.max(),
-                m.rcm_error_m.rms(), m.rcm_error_m.stddev(), m.path_error_m.max(),
-                m.path_error_m.rms(), m.path_error_m.stddev());
-  s += buf;
+  if (m.reached_insertion) {
+    std::snprintf(buf, sizeof buf, "  approach : %.3f s, final tip-to-incision %.3g m\n",
+                  m.approach_duration_s, m.approach_final_tip_to_incision_m);
+    s += buf;
+    std::snprintf(buf, sizeof buf,
+                  "  insertion: %.3f s, path progress %.1f %%\n"
+                  "  RCM error : max %.3g m, rms %.3g m, std %.3g m\n"
+                  "  path error: max %.3g m, rms %.3g m, std %.3g m\n",
+                  m.insertion_duration_s, 100.0 * m.path_progress, m.rcm_error_m.max(),
+                  m.rcm_error_m.rms(), m.rcm_error_m.stddev(), m.path_error_m.max(),
+                  m.path_error_m.rms(), m.path_error_m.stddev());
+    s += buf;
+  } else {
+    // nothing of the insertion was measured: say so instead of printing zeros
+    std::snprintf(buf, sizeof buf,
+                  "  approach : not finished after %.3f s, tip-to-incision %.3g m at the end\n"
+                  "  insertion: not reached (no RCM or path error measured)\n",
+                  m.sim_time_s, m.approach_final_tip_to_incision_m);
+    s += buf;
+  }
+  if (m.completed && m.end_reason == "duration" && m.path_progress < 1.0) {
+    std::snprintf(buf, sizeof buf,
+                  "  stopped  : at the run's duration (or --max-time) before the path's end, "
+                  "%.1f %% of it followed\n",
+                  100.0 * m.path_progress);
+    s += buf;
+  }
   if (m.reached_insertion) {
     char ratio_rcm[32] = "-", ratio_path[32] = "-";
     if (m.rcm_drift.has_ratio) std::snprintf(ratio_rcm, sizeof ratio_rcm, "%.3g", m.rcm_drift.end_over_start);
@@ -175,7 +207,7 @@ std::string metricsSummary(const RunMetrics& m) {
                   m.rcm_drift.slope, ratio_rcm, m.path_drift.slope, ratio_path);
     s += buf;
   }
-  if (m.has_trocar) {
+  if (m.has_trocar && m.trocar_force_n.count() > 0) {
     std::snprintf(buf, sizeof buf, "  trocar    : force max %.3g N, rms %.3g N; displacement max %.3g m\n",
                   m.trocar_force_n.max(), m.trocar_force_n.rms(), m.trocar_displacement_m.max());
     s += buf;

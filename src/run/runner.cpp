@@ -38,8 +38,11 @@ class ProgressLine {
     char bar[width + 1];
     for (int i = 0; i < width; ++i) bar[i] = i < fill ? '#' : '.';
     bar[width] = '\0';
-    std::fprintf(stderr, "\r[%s] %7.2f/%.2f s %-9s rcm %8.2e m path %8.2e m", bar, t, t_end, phase,
-                 rcm, std::isfinite(path_err) ? path_err : 0.0);
+    // the path error is undefined before the insertion: a dash, not a false zero
+    char path_text[32] = "       -";
+    if (std::isfinite(path_err)) std::snprintf(path_text, sizeof path_text, "%8.2e", path_err);
+    std::fprintf(stderr, "\r[%s] %7.2f/%.2f s %-9s rcm %8.2e m path %s m", bar, t, t_end, phase,
+                 rcm, path_text);
     std::fflush(stderr);
     printed_ = true;
   }
@@ -206,6 +209,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
       }
     }
     m.path_progress = res.path_progress;
+    if (!in_insertion) m.approach_final_tip_to_incision_m = res.tip_to_incision_m;  // so far
 
     if (csv && k % s.output.log_every == 0) {
       row.t_s = t;

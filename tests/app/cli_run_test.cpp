@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli_test_util.hpp"
@@ -134,6 +135,45 @@ TEST(CliRun, WatchdogAbortExitsThreeWithIncompleteMetricsAndPlayableVideo) {
   const CommandResult probe = runShell("ffprobe -v error -show_entries stream=codec_name -of csv=p=0 '" + out + "/video.mp4'", tmp);
   EXPECT_EQ(probe.status, 0) << probe.err;
   EXPECT_NE(probe.out.find("h264"), std::string::npos);
+}
+
+TEST(CliRun, ARunStoppedInTheApproachReportsNullsNotZeros) {
+  ScratchDir tmp("run_nulls");
+  const std::string out = tmp / "out";
+  const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --no-plots --max-time 2 --out '" + out + "'", tmp);
+  EXPECT_EQ(r.status, 4) << r.out << r.err;  // its expect thresholds need the insertion
+  const std::string m = readFile(out + "/metrics.json");
+  EXPECT_NE(m.find("\"duration_s\": null"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"rcm_error_m\": null"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"path_error_m\": null"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"rcm_drift\": null"), std::string::npos) << m;
+  // the tip's distance at the end was measured: it is reported, and it is not zero
+  EXPECT_GT(jsonNumber(m, "approach.final_tip_to_incision_m"), 0.01);
+  EXPECT_NE(r.out.find("approach : not finished after 2.000 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("insertion: not reached"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("RCM error : max 0 m"), std::string::npos) << r.out;
+}
+
+TEST(CliRun, AReusedFolderKeepsNoOutputOfTheEarlierRun) {
+  ScratchDir tmp("run_reuse");
+  const std::string out = tmp / "out";
+  const std::string run = "run '" + kScenarios + "paper_replication.yaml' --quiet --out '" + out + "'";
+  ASSERT_EQ(rcmsim(run, tmp).status, 0);
+  ASSERT_TRUE(std::filesystem::exists(out + "/errors.png"));
+  { std::ofstream(out + "/notes.txt") << "mine"; }
+  ASSERT_EQ(rcmsim(run + " --no-plots", tmp).status, 0);
+  EXPECT_FALSE(std::filesystem::exists(out + "/errors.png")) << "an old plot beside new metrics";
+  EXPECT_FALSE(std::filesystem::exists(out + "/path.png"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/metrics.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/notes.txt")) << "files rcmsim does not own stay";
+}
+
+TEST(CliRun, ANonPositiveMaxTimeIsABadCommandLine) {
+  ScratchDir tmp("run_max_time");
+  const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --max-time -1 --out '" + (tmp / "o") + "'", tmp);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("--max-time -1 must be > 0 s"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "o"));
 }
 
 }  // namespace

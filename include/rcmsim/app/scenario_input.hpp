@@ -16,4 +16,9 @@ scenario::Scenario loadScenarioArgs(const std::string& path, const std::vector<s
 /// writable folder. Creates nothing.
 void checkOutputFolderUsable(const std::string& dir);
 
+/// Removes the files a run writes (metrics.json, timeseries.csv, errors.png, path.png,
+/// video.mp4) from `dir`, so that a folder used before never mixes old outputs with new ones;
+/// other files are left alone. Throws std::runtime_error when one cannot be removed.
+void clearOwnedOutputs(const std::string& dir);
+
 }  // namespace rcmsim::app
