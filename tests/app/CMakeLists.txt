@@ -19,3 +19,6 @@ foreach(sc IN LISTS _scenarios)
             --out ${CMAKE_CURRENT_BINARY_DIR}/scenario_runs/${_name})
   set_tests_properties(scenario_expect_${_name} PROPERTIES LABELS "scenario" TIMEOUT 300)
 endforeach()
+
+# implicitfast against MuJoCo's implicit integrator on every shipped dynamic scenario (~8 s)
+rcmsim_test(scenario_integrators_test scenario_integrators_test.cpp LIBS rcmsim::run)
