@@ -9,6 +9,12 @@
 namespace rcmsim::testing {
 namespace {
 
+int countOf(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
 const std::string kScenarios = RCMSIM_SCENARIO_DIR "/";
 
 TEST(CliSweep, JobsAndShardsGiveTheSameFile) {
@@ -47,11 +53,16 @@ TEST(CliSweep, MergeRejectsIncompleteShards) {
 
 TEST(CliSweep, DynamicPointsShareOrRebuildTheModelWithoutChangingResults) {
   ScratchDir tmp("sweep_dyn");
-  const std::string base = "sweep '" + kScenarios + "default.yaml' --quiet --set duration=2 "
+  // 12 s: the 10 s approach and 2 s of insertion, so that the rows hold insertion metrics
+  const std::string base = "sweep '" + kScenarios + "default.yaml' --quiet --set duration=12 "
                            "--param trocar.stiffness=300,600 ";
   ASSERT_EQ(rcmsim(base + "--jobs 1 --out '" + (tmp / "a") + "'", tmp).status, 0);
   ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "b") + "'", tmp).status, 0);
-  EXPECT_TRUE(readFile(tmp / "a/sweep.csv") == readFile(tmp / "b/sweep.csv"));
+  const std::string csv = readFile(tmp / "a/sweep.csv");
+  EXPECT_TRUE(csv == readFile(tmp / "b/sweep.csv"));
+  // both points reached the insertion and measured it: the comparison is not of empty rows
+  EXPECT_EQ(countOf(csv, ",true,duration,true,"), 2) << csv;
+  EXPECT_EQ(csv.find(",,"), std::string::npos) << "an empty metric column\n" << csv;
 }
 
 }  // namespace

@@ -153,10 +153,16 @@ TEST(SweepPlot, CommandWritesAPngAndRejectsBadUse) {
 TEST(SweepPlot, TwoAxisSweepWritesBothHeatmapsAndShardsDoNot) {
   ScratchDir tmp("sweep_plot_sweep");
   const std::string base = "sweep '" + kScenarios +
-                           "paper_replication.yaml' --quiet --set duration=3 "
+                           "paper_replication.yaml' --quiet --set duration=30 "
                            "--param control.beta=-10,-5 --param control.v_tissue=0.002,0.004 ";
   CommandResult r = testing::rcmsim(base + "--jobs 2 --out '" + (tmp / "all") + "'", tmp);
   ASSERT_EQ(r.status, 0) << r.err;
+  // 30 s: past the 24 s approach, so every cell has a value (no grey heatmap)
+  const SweepTable t = readSweepCsv(tmp / "all/sweep.csv");
+  const render::HeatmapData h = sweepHeatmapData(t, "path_error_std_m", "control.beta", "control.v_tissue", 1e6);
+  int finite = 0;
+  for (double v : h.values) finite += std::isfinite(v) ? 1 : 0;
+  EXPECT_EQ(finite, 4);
   EXPECT_TRUE(isPng(tmp / "all/heatmap_path_error_std_m.png"));
   EXPECT_TRUE(isPng(tmp / "all/heatmap_rcm_error_max_m.png"));
   r = testing::rcmsim(base + "--shard 1/2 --out '" + (tmp / "s1") + "'", tmp);

@@ -125,9 +125,11 @@ TEST(AlignmentTaskErratum, PrintedEq9IsNotTheProjector) {
   const Matrix6d P_ref = Matrix6d::Identity() - referencePinv(L) * L;
   EXPECT_LT((L * K9).norm(), 1e-14);                 // its columns do lie in the null space
   EXPECT_GT((K9 * K9.transpose() - P_ref).norm(), 0.5);  // but K K^T is not I - L^+ L
-  // and u_e1 is undefined once the tool is aligned (the whole insertion phase)
-  const Eigen::Vector3d e1_aligned = u.cross(u);
-  EXPECT_FALSE((e1_aligned / e1_aligned.norm()).allFinite());
+  // and u_e1 is undefined once the tool is aligned (the whole insertion phase): the code's
+  // own e1 is exactly zero there, so eq (9)'s third column has no direction to take
+  AlignmentTaskData aligned;
+  AlignmentTask::compute(ER, ER.normalized(), 10.0, NullSpaceMethod::Analytic, 1e-9, aligned);
+  EXPECT_LT(aligned.e1.norm(), 1e-15);  // e1 / |e1| would be the direction of rounding noise
 }
 
 }  // namespace

@@ -88,8 +88,10 @@ TEST(PaperReplication, PoseModeMeetsThePapersFigures) {
   EXPECT_TRUE(f.finite);
   EXPECT_TRUE(f.reached_end);
   EXPECT_GT(f.insertion_steps, 100);
-  EXPECT_LE(f.path_error.stddev, 0.026e-3);  // paper: 0.026 mm
-  EXPECT_LE(f.rcm_error.max, 1e-6);          // target: RCM error <= 1 um
+  // the paper's figures are 0.026 mm and "about zero"; a regression band of 1.5x what this
+  // replication measures (0.00773 mm and 0.821 um) guards the replication itself
+  EXPECT_LE(f.path_error.stddev, 0.0116e-3);
+  EXPECT_LE(f.rcm_error.max, 1e-6);  // target: RCM error <= 1 um (1.5x would exceed it)
   EXPECT_LT(f.max_global_vs_window, 1e-12);  // the window search found the global nearest point
 }
 
@@ -98,8 +100,10 @@ TEST(PaperReplication, JointModeFiguresForComparison) {
   print("joint", f);
   EXPECT_TRUE(f.finite);
   EXPECT_TRUE(f.reached_end);
-  // joint-space Euler: the RCM error is second order in the rotation per step (tens of um)
-  EXPECT_LT(f.rcm_error.max, 200e-6);
+  // joint-space Euler: the RCM error is second order in the rotation per step; 1.5x the
+  // measured 15.1 um and 0.00916 mm
+  EXPECT_LT(f.rcm_error.max, 22.7e-6);
+  EXPECT_LE(f.path_error.stddev, 0.0138e-3);
 }
 
 }  // namespace

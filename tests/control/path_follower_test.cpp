@@ -45,6 +45,13 @@ TEST(PathFollowerErratum, PrintedEq35ExceedsVTissue) {
   const double speed = std::hypot(pathFollowingAlpha(kBeta, d, kVTissue), kBeta * d);
   EXPECT_GT(speed_printed, 1.1 * kVTissue);
   EXPECT_NEAR(speed, kVTissue, 1e-15);
+  // the code, not the printed formula: near the path alpha is below v_tissue (printed: above),
+  // and far from it Algorithm 2's guard gives 0 (printed: larger than v_tissue)
+  EXPECT_LT(pathFollowingAlpha(kBeta, d, kVTissue), kVTissue);
+  EXPECT_GT(alpha_printed, kVTissue);
+  const double d_far = 2.0 * kVTissue / std::abs(kBeta);
+  EXPECT_EQ(pathFollowingAlpha(kBeta, d_far, kVTissue), 0.0);
+  EXPECT_GT(std::sqrt(std::pow(kBeta * d_far, 2) + kVTissue * kVTissue), kVTissue);
 }
 
 // a path of three 90-degree corners, each leg resampled every 1 mm

@@ -60,7 +60,8 @@ TEST_F(VideoRecorderTest, TwoSecondVideoHasDurationTimesFpsFramesAndShowsTheScen
   EXPECT_EQ(probe.pix_fmt, "yuv420p");
   EXPECT_EQ(probe.width, 160);
   EXPECT_EQ(probe.height, 120);
-  EXPECT_NEAR(static_cast<double>(probe.frames), 2.0 * 30.0 + 1.0, 1.0);
+  // frames at t = 0, 1/30, ..., 2 s: exactly 2 * 30 + 1
+  EXPECT_EQ(probe.frames, 2 * 30 + 1);
   const auto frame = test::decodeFrame(path, 30);
   ASSERT_EQ(frame.size(), static_cast<std::size_t>(3 * 160 * 120));
   EXPECT_GT(test::pixelVariance(frame), 200.0);
@@ -76,7 +77,8 @@ TEST_F(VideoRecorderTest, CoarseControlStepsRepeatFramesToKeepSimulatedTime) {
   rec.finish();
   EXPECT_LT(rec.renderedFrameCount(), 25);
   const auto probe = test::probeVideo(path);
-  EXPECT_NEAR(static_cast<double>(probe.frames), 2.0 * 30.0 + 1.0, 1.0);
+  // frames at t = 0, 1/30, ..., 2 s: exactly 2 * 30 + 1
+  EXPECT_EQ(probe.frames, 2 * 30 + 1);
 }
 
 TEST_F(VideoRecorderTest, AbortedRunStillLeavesAPlayableVideo) {
@@ -109,7 +111,7 @@ TEST_F(VideoRecorderTest, SideBySideAndOverlaysRenderAt320x240) {
   rec.finish();
   const auto probe = test::probeVideo(path);
   EXPECT_EQ(probe.width, 320);
-  EXPECT_NEAR(static_cast<double>(probe.frames), 0.5 * 30.0 + 1.0, 1.0);
+  EXPECT_EQ(probe.frames, 15 + 1);  // t = 0 ... 0.5 s at 30 fps
 }
 
 TEST_F(VideoRecorderTest, BadInputIsRejectedBeforeFfmpegStarts) {

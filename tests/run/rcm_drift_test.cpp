@@ -70,7 +70,9 @@ TEST(RcmDrift, LastTenthOfALongInsertionIsNoWorseThanTheFirst) {
   RecordProperty("rcm_rms_last_tenth_m", std::to_string(last));
   std::printf("RCM error RMS: first tenth %.3g m, last tenth %.3g m, max %.3g m over %.1f s\n", first,
               last, m.rcm_error_m.max(), m.insertion_duration_s);
-  EXPECT_LE(last, first * 1.2 + 1e-6) << "the RCM drifts";
+  // measured last/first 0.93; the tenths of this periodic motion differ by up to 12 % from
+  // each other, so 10 % growth of the last over the first is the drift band
+  EXPECT_LE(last, first * 1.1) << "the RCM drifts";
   EXPECT_LT(m.rcm_error_m.max(), 1e-4);
 }
 

@@ -24,6 +24,7 @@ TEST(ScenarioParamOverride, RejectsMissingEqualsOrKey) {
   EXPECT_THROW(parseParamOverride("=5"), ScenarioError);
   try {
     parseParamOverride("nothing");
+    FAIL() << "expected ScenarioError";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(e.file(), "--param");
     EXPECT_NE(std::string(e.what()).find("key=value"), std::string::npos);

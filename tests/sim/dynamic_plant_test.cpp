@@ -70,7 +70,7 @@ TEST_F(DynamicPlantTest, ArmHoldsItsPoseWithZeroCommandUnderGravity) {
   for (int k = 0; k < 1000; ++k) ASSERT_EQ(p.step(JointVector::Zero()), StepStatus::kOk) << k;
   const double drift = (p.X_WF().translation() - p0).norm();
   std::printf("  flange drift over 1 s with gravity compensation: %.3g m\n", drift);
-  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(drift, 1e-9);  // measured 0: the compensation is exact for a resting arm
   EXPECT_NEAR(p.time(), 1.0, 1e-9);
 
   // the same world stepped without compensation sags: the check above can fail
@@ -140,7 +140,7 @@ TEST_F(DynamicPlantTest, TrocarMountObeysHookesLaw) {
       const double x_along = x_W.dot(X_WR.linear().col(axis));
       std::printf("  k %.0f N/m axis %d: x %.6g m, F/k %.6g m\n", k_axis, axis, x_along,
                   F / k_axis);
-      EXPECT_NEAR(x_along, F / k_axis, 0.05 * F / k_axis);
+      EXPECT_NEAR(x_along, F / k_axis, 1e-4 * F / k_axis);  // settled: equal to 6 digits
       EXPECT_LT((x_W - x_along * X_WR.linear().col(axis)).norm(), 0.01 * F / k_axis);
       // displacement readout agrees with the moving site
       EXPECT_LT((p.p_WTrocar() - p.p_WIncision() - x_W).norm(), 1e-12);

@@ -102,8 +102,9 @@ TEST_F(ImplicitFastStepTest, EqualsMuJoCoEulerWhenAllVelocityFeedbackIsJointDamp
   std::printf("  2 s: max |dq| %.3g, max |dqdot| %.3g, up to %d contacts\n", worst_q, worst_v,
               max_contacts);
   EXPECT_GT(max_contacts, 0);  // the arm reached the plane: the constraint path is exercised
-  EXPECT_LT(worst_q, 1e-9);
-  EXPECT_LT(worst_v, 1e-8);
+  // measured 1.4e-14 and 8.3e-14: rounding, with a hundredfold margin for other CPUs
+  EXPECT_LT(worst_q, 1e-12);
+  EXPECT_LT(worst_v, 1e-11);
   EXPECT_DOUBLE_EQ(ref->time, ours->time);
 }
 
@@ -167,7 +168,7 @@ TEST_F(ImplicitFastStepTest, EqualsMuJoCoEulerOnABranchingTree) {
   const SplitComparison c = compareWithSplitEuler(ms.get(), mp.get());
   const double worst_q = c.worst_q;
   std::printf("  2 s on a branching tree: max |dq| %.3g\n", worst_q);
-  EXPECT_LT(worst_q, 1e-9);
+  EXPECT_LT(worst_q, 1e-13);  // measured 4.4e-16
   EXPECT_GT(std::abs(c.q0_end), 1e-2);  // the torso did turn
 }
 
@@ -187,7 +188,7 @@ TEST_F(ImplicitFastStepTest, ServoGainIsIntegratedLikeJointDamping) {
   const SplitComparison c = compareWithSplitEuler(ms.get(), mp.get());
   const double worst_q = c.worst_q;
   std::printf("  2 s: max |dq| %.3g rad/m\n", worst_q);
-  EXPECT_LT(worst_q, 1e-9);
+  EXPECT_LT(worst_q, 1e-13);  // measured 1.1e-16
   // and the servo does move the arm: the comparison is not between two resting arms
   EXPECT_GT(std::abs(c.q0_end), 1e-2);
 }

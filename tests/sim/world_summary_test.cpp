@@ -20,7 +20,8 @@ TEST_F(WorldSummaryTest, ListsElementsAndConfiguredValues) {
        {"nq=12", "nu=7", "MJCF integrator implicit", "default implicitfast",
         "collision predefined pairs only (12 pairs)", "timestep 0.001 s", "link7",
         "joint1: hinge, range [-2.8973, 2.8973] rad", "trocar_x: slide", "stiffness 750 N/m",
-        "act5 -> joint5: kv 30", "ctrl [-2.61, 2.61] rad/s", "tool: length 0.27 m",
+        "act5 -> joint5: kv 300 N m s/rad", "act1 -> joint1: kv 1000 N m s/rad",
+        "ctrl [-2.61, 2.61] rad/s", "tool: length 0.27 m",
         "lateral stiffness 750 N/m", "cameras: overview incision", "tool_tip", "total mass"}) {
     EXPECT_NE(s.find(needle), std::string::npos) << "missing '" << needle << "' in:\n" << s;
   }
