@@ -176,5 +176,35 @@ TEST(CliRun, ANonPositiveMaxTimeIsABadCommandLine) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "o"));
 }
 
+TEST(CliRun, TheTrocarForceWatchdogAbortsWithExitThree) {
+  ScratchDir tmp("run_force_watchdog");
+  const std::string out = tmp / "out";
+  // sharp_corners touches the ring with about 0.07-0.14 N: a 0.05 N limit trips during insertion
+  const CommandResult r = rcmsim("run '" + kScenarios +
+                                     "sharp_corners.yaml' --quiet --no-plots "
+                                     "--param watchdog.trocar_force_limit=0.05 --out '" + out + "'",
+                                 tmp);
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("watchdog: trocar force"), std::string::npos) << r.err;
+  const std::string m = readFile(out + "/metrics.json");
+  EXPECT_NE(m.find("\"completed\": false"), std::string::npos);
+  EXPECT_NE(m.find("exceeds watchdog.trocar_force_limit 0.05 N"), std::string::npos) << m;
+  EXPECT_GT(jsonNumber(m, "insertion.trocar_force_n.max"), 0.05);
+}
+
+TEST(CliRun, AnInverseKinematicsFailureAbortsWithExitThree) {
+  ScratchDir tmp("run_ik_failure");
+  const std::string out = tmp / "out";
+  // the kinematic pose plant cannot follow the approach to an incision 0.8 m out
+  const CommandResult r = rcmsim("run '" + kScenarios +
+                                     "paper_replication.yaml' --quiet --no-plots "
+                                     "--param 'trocar.position=[0.8, 0, 0.25]' --out '" + out + "'",
+                                 tmp);
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("inverse kinematics did not converge"), std::string::npos) << r.err;
+  const std::string m = readFile(out + "/metrics.json");
+  EXPECT_NE(m.find("\"completed\": false"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rcmsim::testing

@@ -173,5 +173,32 @@ TEST(SweepPlot, TwoAxisSweepWritesBothHeatmapsAndShardsDoNot) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "np/heatmap_rcm_error_max_m.png"));
 }
 
+TEST(SweepPlot, LogAndLinearColourScalesAreChosenAsDocumented) {
+  ScratchDir tmp("sweep_plot_scales");
+  // values spanning 1000x: automatic = log; spanning 2x: automatic = linear
+  const std::string wide = tmp / "wide.csv", narrow = tmp / "narrow.csv", zero = tmp / "zero.csv";
+  const std::string head = "# rcmsim sweep grid_points=4\npoint,a,b,status,v_m\n";
+  std::ofstream(wide) << head << "0,1,1,0,1e-6\n1,1,2,0,1e-5\n2,2,1,0,1e-4\n3,2,2,0,1e-3\n";
+  std::ofstream(narrow) << head << "0,1,1,0,1e-6\n1,1,2,0,1.3e-6\n2,2,1,0,1.6e-6\n3,2,2,0,2e-6\n";
+  std::ofstream(zero) << head << "0,1,1,0,0\n1,1,2,0,1e-5\n2,2,1,0,1e-4\n3,2,2,0,1e-3\n";
+  auto draw = [&](const std::string& csv, int log_scale, const std::string& png) {
+    SweepPlotOptions o;
+    o.log_scale = log_scale;
+    writeSweepHeatmap(csv, "v_m", png, o);
+    return readFile(png);
+  };
+  const std::string w_auto = draw(wide, -1, tmp / "w_auto.png");
+  const std::string w_log = draw(wide, 1, tmp / "w_log.png");
+  const std::string w_lin = draw(wide, 0, tmp / "w_lin.png");
+  EXPECT_EQ(w_auto, w_log);
+  EXPECT_NE(w_auto, w_lin);
+  const std::string n_auto = draw(narrow, -1, tmp / "n_auto.png");
+  EXPECT_EQ(n_auto, draw(narrow, 0, tmp / "n_lin.png"));
+  EXPECT_NE(n_auto, draw(narrow, 1, tmp / "n_log.png"));
+  // a zero cannot be coloured on a log scale: --log refuses it, automatic falls back to linear
+  EXPECT_THROW(draw(zero, 1, tmp / "z_log.png"), std::runtime_error);
+  EXPECT_EQ(draw(zero, -1, tmp / "z_auto.png"), draw(zero, 0, tmp / "z_lin.png"));
+}
+
 }  // namespace
 }  // namespace rcmsim::app

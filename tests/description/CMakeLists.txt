@@ -1,1 +1,2 @@
 # tests for rcmsim_description
+rcmsim_test(description_urdf_loader_test urdf_loader_test.cpp LIBS rcmsim::description)
