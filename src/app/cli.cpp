@@ -9,6 +9,7 @@
 #include "rcmsim/app/commands.hpp"
 #include "rcmsim/app/sweep_plot.hpp"
 #include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/scenario/scenario_error.hpp"
 
 #ifndef RCMSIM_VERSION
 #define RCMSIM_VERSION "unknown"
@@ -34,6 +35,7 @@ Usage:
       Runs a parameter grid; SPEC is START:STOP:N, START:STOP:Nlog or A,B,C. Writes
       DIR/sweep.csv; with exactly 2 axes (and no --shard) also DIR/heatmap_path_error_std_m.png
       and DIR/heatmap_rcm_error_max_m.png (errors in um). Point i runs in shard (i mod N)+1.
+      Exits 4 when any point failed, naming the first.
   rcmsim sweep-merge --out FILE.csv SHARD.csv...
       Joins the CSVs of sweep shards into the file a single sweep would have written.
   rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png [--x KEY --y KEY] [--log|--linear]
@@ -54,10 +56,11 @@ Usage:
   rcmsim --help | --version
 
 Exit status:
-  0 success (and every `expect` threshold passed)   1 bad command line
+  0 success (and every `expect` threshold passed)
+  1 bad command line (unknown option, a malformed --param, SPEC, --shard or --max-time)
   2 bad input (scenario, model, output settings): nothing was written
   3 the run aborted (watchdog, MuJoCo warning, non-finite state): partial outputs, marked incomplete
-  4 the run completed but an `expect` threshold failed
+  4 the run completed but an `expect` threshold failed (sweep, test: a point or case failed)
 
 Units are SI throughout (m, rad, s, N). Documentation: README.md and docs/ in the source tree.
 )";
@@ -70,8 +73,10 @@ void printError(const std::string& message) {
 
 int failBeforeRun(const std::exception& e) {
   printError(e.what());
-  return dynamic_cast<const UsageError*>(&e) ? run::toInt(run::ExitCode::kUsage)
-                                             : run::toInt(run::ExitCode::kBadInput);
+  // a malformed --param (no '=') is a bad command line; a bad value in it is bad input
+  const auto* se = dynamic_cast<const scenario::ScenarioError*>(&e);
+  const bool usage = dynamic_cast<const UsageError*>(&e) || (se && se->file() == "--param");
+  return usage ? run::toInt(run::ExitCode::kUsage) : run::toInt(run::ExitCode::kBadInput);
 }
 
 int runCommandLine(int argc, char** argv) {

@@ -29,17 +29,23 @@ int sweepCommand(const Args& raw) {
     opt.model_dir = a.value("--model-dir");
     opt.progress = !a.has("--quiet");
     if (!a.value("--jobs").empty()) opt.jobs = static_cast<int>(parsePositiveInt(a.value("--jobs"), "--jobs"));
+    // a malformed SPEC or shard is a bad command line (exit 1), like any other option
+    try {
+      for (const auto& p : a.all("--param")) axes.push_back(parseSweepAxis(p));
+      if (!a.value("--shard").empty()) {
+        const auto [i, n] = parseShard(a.value("--shard"));
+        opt.shard_index = i;
+        opt.shard_count = n;
+      }
+      (void)SweepGrid(axes);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
   }
   try {
-    for (const auto& p : a.all("--param")) axes.push_back(parseSweepAxis(p));
-    if (!a.value("--shard").empty()) {
-      const auto [i, n] = parseShard(a.value("--shard"));
-      opt.shard_index = i;
-      opt.shard_count = n;
-    }
     const SweepGrid grid(axes);
     // the base scenario must be valid on its own (a bad grid value only fails its own point)
     (void)loadScenarioArgs(opt.scenario_path, opt.fixed);
@@ -60,10 +66,15 @@ int sweepCommand(const Args& raw) {
         }
       }
     }
+    // every point must pass: a sweep with a failed point exits 4 and names the first
+    if (s.failed > 0) {
+      printError(std::to_string(s.failed) + " of " + std::to_string(s.points) +
+                 " points failed (their rows say why); the first: " + s.first_failure);
+      return run::toInt(run::ExitCode::kExpectFailed);
+    }
     return 0;
   } catch (const std::exception& e) {
-    printError(e.what());
-    return run::toInt(run::ExitCode::kBadInput);
+    return failBeforeRun(e);
   }
 }
 

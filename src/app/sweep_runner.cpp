@@ -71,7 +71,8 @@ struct PointRow {
 };
 
 std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions& opt,
-                     const std::string& model_dir, ModelCache& models) {
+                     const std::string& model_dir, ModelCache& models, int& status_out,
+                     std::string& reason_out) {
   const std::vector<std::string> values = grid.pointValues(point);
   std::string row = std::to_string(point);
   for (const auto& v : values) row += "," + csvField(v);
@@ -102,6 +103,8 @@ std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions&
     reason = e.what();
   }
   row += "," + std::to_string(status) + "," + csvField(reason);
+  status_out = status;
+  reason_out = reason;
   if (!ran) {
     row += std::string(18, ',');  // the metric columns stay empty
     return row;
@@ -155,6 +158,7 @@ SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
   std::fflush(partial);
 
   std::vector<std::string> rows(points.size());
+  std::vector<std::string> failures(points.size());  // empty: the point passed
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   long long done = 0, failed = 0;
@@ -165,9 +169,12 @@ SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
     for (;;) {
       const std::size_t slot = next.fetch_add(1);
       if (slot >= points.size()) return;
-      std::string row = runPoint(grid, points[slot], opt, model_dir, models);
+      int status = 0;
+      std::string reason;
+      std::string row = runPoint(grid, points[slot], opt, model_dir, models, status, reason);
       std::lock_guard<std::mutex> lock(mutex);
       rows[slot] = row;
+      if (status != 0) failures[slot] = "point " + std::to_string(points[slot]) + ": " + reason;
       std::fprintf(partial, "%s\n", row.c_str());
       std::fflush(partial);
       ++done;
@@ -200,6 +207,12 @@ SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
   std::remove(partial_path.c_str());
   summary.points = static_cast<long long>(points.size());
   summary.failed = failed;
+  for (const auto& f : failures) {
+    if (!f.empty()) {
+      summary.first_failure = f;
+      break;
+    }
+  }
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

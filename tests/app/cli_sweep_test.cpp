@@ -19,15 +19,20 @@ const std::string kScenarios = RCMSIM_SCENARIO_DIR "/";
 
 TEST(CliSweep, JobsAndShardsGiveTheSameFile) {
   ScratchDir tmp("sweep");
-  // beta = 3 is invalid (must be < 0): that point fails with status 2 and the others still run
+  // beta = 3 is invalid (must be < 0): points 4 and 5 fail with status 2 and the others still
+  // run; points 1 and 3 (v_tissue 4 mm/s) miss the scenario's bands (status 4). A sweep with a
+  // failed point exits 4 and names the first (each shard holds some of them)
   const std::string base = "sweep '" + kScenarios + "paper_replication.yaml' --quiet "
                            "--param control.beta=-10,-5,3 --param control.v_tissue=0.002:0.004:2 ";
-  ASSERT_EQ(rcmsim(base + "--jobs 1 --out '" + (tmp / "j1") + "'", tmp).status, 0);
-  ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "j2") + "'", tmp).status, 0);
+  const CommandResult r1 = rcmsim(base + "--jobs 1 --out '" + (tmp / "j1") + "'", tmp);
+  ASSERT_EQ(r1.status, 4) << r1.err;
+  EXPECT_NE(r1.err.find("4 of 6 points failed"), std::string::npos) << r1.err;
+  EXPECT_NE(r1.err.find("the first: point 1: rcm_error_max: measured"), std::string::npos) << r1.err;
+  ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "j2") + "'", tmp).status, 4);
   for (int i = 1; i <= 2; ++i) {
     const CommandResult r = rcmsim(base + "--jobs 2 --shard " + std::to_string(i) + "/2 --out '" +
                                        (tmp / ("s" + std::to_string(i))) + "'", tmp);
-    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(r.status, 4) << r.err;
   }
   const CommandResult m = rcmsim("sweep-merge --out '" + (tmp / "merged.csv") + "' '" + (tmp / "s2/sweep.csv") +
                                      "' '" + (tmp / "s1/sweep.csv") + "'", tmp);
@@ -40,6 +45,21 @@ TEST(CliSweep, JobsAndShardsGiveTheSameFile) {
   EXPECT_NE(j1.find(",3,0.002,2,"), std::string::npos) << "the invalid point is recorded with status 2\n" << j1;
   EXPECT_NE(j1.find("control.beta"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(tmp / "j1/sweep.partial.csv"));
+}
+
+TEST(CliSweep, MalformedOptionsAreABadCommandLine) {
+  ScratchDir tmp("sweep_usage");
+  const std::string base = "sweep '" + kScenarios + "paper_replication.yaml' --quiet ";
+  EXPECT_EQ(rcmsim(base + "--param control.beta=-10,-5 --shard 3/2 --out '" + (tmp / "a") + "'", tmp).status, 1);
+  EXPECT_EQ(rcmsim(base + "--param control.beta=1:2:x --out '" + (tmp / "b") + "'", tmp).status, 1);
+  EXPECT_EQ(rcmsim(base + "--param control.beta --out '" + (tmp / "c") + "'", tmp).status, 1);
+  // a well-formed option naming a key that does not exist fails every point: exit 4, reason shown
+  const CommandResult all = rcmsim(base + "--param control.lamda=1,2 --out '" + (tmp / "d") + "'", tmp);
+  EXPECT_EQ(all.status, 4) << all.err;
+  EXPECT_NE(all.err.find("did you mean 'lambda'"), std::string::npos) << all.err;
+  // for run: '--param KEY' without '=' is a bad command line, a bad value is bad input
+  EXPECT_EQ(rcmsim("run '" + kScenarios + "paper_replication.yaml' --param control.beta --out '" + (tmp / "e") + "'", tmp).status, 1);
+  EXPECT_EQ(rcmsim("run '" + kScenarios + "paper_replication.yaml' --param control.beta=abc --out '" + (tmp / "f") + "'", tmp).status, 2);
 }
 
 TEST(CliSweep, MergeRejectsIncompleteShards) {
@@ -56,8 +76,9 @@ TEST(CliSweep, DynamicPointsShareOrRebuildTheModelWithoutChangingResults) {
   // 12 s: the 10 s approach and 2 s of insertion, so that the rows hold insertion metrics
   const std::string base = "sweep '" + kScenarios + "default.yaml' --quiet --set duration=12 "
                            "--param trocar.stiffness=300,600 ";
-  ASSERT_EQ(rcmsim(base + "--jobs 1 --out '" + (tmp / "a") + "'", tmp).status, 0);
-  ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "b") + "'", tmp).status, 0);
+  // 12 s does not finish the path, so both points fail the scenario's expect: exit 4
+  ASSERT_EQ(rcmsim(base + "--jobs 1 --out '" + (tmp / "a") + "'", tmp).status, 4);
+  ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "b") + "'", tmp).status, 4);
   const std::string csv = readFile(tmp / "a/sweep.csv");
   EXPECT_TRUE(csv == readFile(tmp / "b/sweep.csv"));
   // both points reached the insertion and measured it: the comparison is not of empty rows

@@ -155,8 +155,9 @@ TEST(SweepPlot, TwoAxisSweepWritesBothHeatmapsAndShardsDoNot) {
   const std::string base = "sweep '" + kScenarios +
                            "paper_replication.yaml' --quiet --set duration=30 "
                            "--param control.beta=-10,-5 --param control.v_tissue=0.002,0.004 ";
+  // 30 s does not finish the path: the points fail its expect (exit 4) but are all drawn
   CommandResult r = testing::rcmsim(base + "--jobs 2 --out '" + (tmp / "all") + "'", tmp);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.status, 4) << r.err;
   // 30 s: past the 24 s approach, so every cell has a value (no grey heatmap)
   const SweepTable t = readSweepCsv(tmp / "all/sweep.csv");
   const render::HeatmapData h = sweepHeatmapData(t, "path_error_std_m", "control.beta", "control.v_tissue", 1e6);
@@ -166,10 +167,10 @@ TEST(SweepPlot, TwoAxisSweepWritesBothHeatmapsAndShardsDoNot) {
   EXPECT_TRUE(isPng(tmp / "all/heatmap_path_error_std_m.png"));
   EXPECT_TRUE(isPng(tmp / "all/heatmap_rcm_error_max_m.png"));
   r = testing::rcmsim(base + "--shard 1/2 --out '" + (tmp / "s1") + "'", tmp);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.status, 4) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "s1/heatmap_path_error_std_m.png"));
   r = testing::rcmsim(base + "--no-plots --out '" + (tmp / "np") + "'", tmp);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.status, 4) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "np/heatmap_rcm_error_max_m.png"));
 }
 

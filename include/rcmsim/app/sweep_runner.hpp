@@ -27,6 +27,7 @@ struct SweepSummary {
   long long failed{0};     ///< points with a non-zero status
   double wall_time_s{0.0};  ///< s
   std::string csv_path;    ///< the written CSV
+  std::string first_failure;  ///< "point I: reason" of the lowest failed point; empty if none
 };
 
 /// Runs every point of `grid` in the shard on `jobs` threads. Each point is the base scenario
