@@ -188,13 +188,19 @@ int validateCommand(const Args& raw) {
     const scenario::Scenario s = loadScenarioArgs(a.positional[0], a.all("--param"));
     run::Runner runner(s, a.value("--model-dir"));
     runner.worldModel();
+    // what `run` would check before writing anything: the video settings and ffmpeg
+    if (s.output.video) {
+      const render::VideoConfig vc = videoConfigFor(s);
+      vc.validate();
+      for (const auto& cam : {vc.camera, vc.closeup_camera}) cam.validateAgainst(runner.worldModel().get());
+      render::findExecutable("ffmpeg");
+    }
     std::printf("%s: ok (%s, %s mode, path %.4f m, %zu points)\n", a.positional[0].c_str(),
                 s.name.c_str(), scenario::toString(s.mode), runner.path().length(),
                 runner.path().size());
     return 0;
   } catch (const std::exception& e) {
-    printError(e.what());
-    return run::toInt(run::ExitCode::kBadInput);
+    return failBeforeRun(e);
   }
 }
 
@@ -205,8 +211,14 @@ int renderCommand(const Args& raw) {
     a = ParsedArgs::parse(raw, {}, {"--at", "--out", "--model-dir"}, {"--param"});
     if (a.positional.size() != 1) throw UsageError("render needs exactly one SCENARIO file");
     if (a.value("--out").empty()) throw UsageError("render needs --out FRAME.png");
-    at = parseDouble(a.value("--at", "0"), "--at");
+    if (a.value("--at").empty()) throw UsageError("render needs --at SECONDS (the sim time of the frame)");
+    at = parseDouble(a.value("--at"), "--at");
     if (at < 0.0) throw UsageError("--at: must be >= 0 s");
+    const std::string out = a.value("--out");
+    const std::string ext = fs::path(out).extension().string();
+    if (ext != ".png" && ext != ".PNG") {
+      throw UsageError("--out " + out + ": render writes PNG images; name the file *.png");
+    }
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
@@ -237,6 +249,14 @@ int renderCommand(const Args& raw) {
     o.rcm_error_m = last.rcm;
     o.path_error_m = last.path;
     o.p_WT = last.p_WT;
+    // a run that ended before --at (path end, duration) has no frame there: say so, draw none
+    if (m.completed && last.t_s + 0.5 * s.control.period < at) {
+      char end[64];
+      std::snprintf(end, sizeof end, "%.3f", last.t_s);
+      printError("--at " + a.value("--at") + " s is past the end of the run (it ended at t = " +
+                 end + " s: " + m.end_reason + ")");
+      return run::toInt(run::ExitCode::kUsage);
+    }
     render::renderSnapshot(runner.worldModel().get(), d, vc.camera, &o, vc.width, vc.height, png, &decor);
     std::printf("%s: frame at t = %.3f s (%s)%s\n", png.c_str(), last.t_s, last.phase,
                 m.completed ? "" : " [run aborted before --at]");

@@ -65,6 +65,23 @@ std::vector<KeySegment> splitKeyPath(const std::string& key) {
   return segments;
 }
 
+// the default of a list-valued key, as a YAML sequence (undefined for keys without one)
+YAML::Node defaultSequence(const std::string& key) {
+  const Scenario d;
+  auto seq = [](const auto& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (int i = 0; i < static_cast<int>(v.size()); ++i) n.push_back(v[i]);
+    return n;
+  };
+  if (key == "robot.initial_q") return seq(d.robot.initial_q);
+  if (key == "robot.limits.acceleration") return seq(d.robot.acceleration_limits);
+  if (key == "robot.limits.jerk") return seq(d.robot.jerk_limits);
+  if (key == "trocar.position") return seq(d.trocar.position);
+  if (key == "trocar.normal") return seq(d.trocar.normal);
+  if (key == "output.free_camera.lookat") return seq(d.output.free_camera.lookat);
+  return YAML::Node(YAML::NodeType::Sequence);
+}
+
 void applyOverride(const YamlContext& ctx, YAML::Node root, const ParamOverride& o) {
   const std::vector<KeySegment> segments = splitKeyPath(o.key);
   YAML::Node value;
@@ -102,7 +119,11 @@ void applyOverride(const YamlContext& ctx, YAML::Node root, const ParamOverride&
         return;
       }
       YAML::Node next = cur[seg.name];
-      if (!next.IsDefined() || next.IsNull()) next = YAML::Node(YAML::NodeType::Map);
+      if (!next.IsDefined() || next.IsNull()) {
+        // an element of a list the file leaves at its default: start from that default
+        const bool indexed = segments[i + 1].is_index;
+        next = indexed ? defaultSequence(walked) : YAML::Node(YAML::NodeType::Map);
+      }
       cur.reset(next);
     }
   }

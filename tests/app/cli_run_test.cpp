@@ -206,5 +206,34 @@ TEST(CliRun, AnInverseKinematicsFailureAbortsWithExitThree) {
   EXPECT_NE(m.find("\"completed\": false"), std::string::npos);
 }
 
+TEST(CliRun, RenderNeedsATimeInsideTheRunAndAPngName) {
+  ScratchDir tmp("render_args");
+  const std::string sc = "render '" + kScenarios + "paper_replication.yaml' ";
+  const CommandResult no_at = rcmsim(sc + "--out '" + (tmp / "a.png") + "'", tmp);
+  EXPECT_EQ(no_at.status, 1) << no_at.err;
+  EXPECT_NE(no_at.err.find("render needs --at"), std::string::npos) << no_at.err;
+  const CommandResult jpg = rcmsim(sc + "--at 1 --out '" + (tmp / "a.jpg") + "'", tmp);
+  EXPECT_EQ(jpg.status, 1) << jpg.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "a.jpg"));
+  // the path ends at 46.7 s: a frame at 500 s does not exist, and none is drawn in its place
+  const CommandResult late = rcmsim(sc + "--at 500 --out '" + (tmp / "late.png") + "'", tmp);
+  EXPECT_EQ(late.status, 1) << late.err;
+  EXPECT_NE(late.err.find("past the end of the run (it ended at t = 46.700 s: path_end)"),
+            std::string::npos)
+      << late.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "late.png"));
+}
+
+TEST(CliRun, ValidateChecksTheVideoSettingsARunWouldNeed) {
+  ScratchDir tmp("validate_video");
+  // without ffmpeg on PATH, a scenario asking for a video does not validate
+  const CommandResult r = runShell("PATH=/nonexistent '" + std::string(RCMSIM_BINARY) + "' validate '" +
+                                       kScenarios + "default.yaml' --param output.video=true",
+                                   tmp);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("ffmpeg not found"), std::string::npos) << r.err;
+  EXPECT_EQ(rcmsim("validate '" + kScenarios + "default.yaml' --param output.video=true", tmp).status, 0);
+}
+
 }  // namespace
 }  // namespace rcmsim::testing

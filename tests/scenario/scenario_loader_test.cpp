@@ -402,6 +402,20 @@ TEST(ScenarioOverrides, CreateMissingSections) {
   EXPECT_DOUBLE_EQ(s.watchdog.trocar_force_limit, 9.0);
 }
 
+TEST(ScenarioOverrides, SetOneElementOfAListLeftAtItsDefault) {
+  // kMinimal has no robot section: the element is set on the default list, the rest kept
+  const Scenario s = loadScenarioFromString(
+      kMinimal, "min.yaml", {{"robot.initial_q[3]", "-2.0"}, {"robot.limits.jerk[1]", "3000"}});
+  const Scenario d;
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_DOUBLE_EQ(s.robot.initial_q[i], i == 3 ? -2.0 : d.robot.initial_q[i]) << i;
+    EXPECT_DOUBLE_EQ(s.robot.jerk_limits[i], i == 1 ? 3000.0 : d.robot.jerk_limits[i]) << i;
+  }
+  // an index past the list is still refused, naming it
+  EXPECT_THROW(loadScenarioFromString(kMinimal, "min.yaml", {{"robot.initial_q[9]", "0"}}),
+               ScenarioError);
+}
+
 TEST(ScenarioOverrides, AreTypeAndRangeCheckedLikeFileValues) {
   const auto errorOf = [](const ParamOverride& o) -> std::string {
     try {
