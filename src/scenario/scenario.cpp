@@ -105,6 +105,9 @@ void Scenario::validate() const {
 
   // physics: the control period is a whole number of MuJoCo steps
   c.positive("physics.timestep", physics.timestep, "s");
+  if (physics.timestep > 0.01) {
+    c.fail("physics.timestep", formatNumber(physics.timestep) + " must be <= 0.01 s (MuJoCo's step)");
+  }
   if (mode == Mode::kDynamic) {
     const double ratio = control.period / physics.timestep;
     if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {

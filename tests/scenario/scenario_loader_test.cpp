@@ -306,7 +306,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "-7.5 must be > 0 rad/s^2", false},
         BadCase{"unknown_limits_mode.yaml", "control.limits",
                 "'enforced' is not one of enforce, report", false},
-        BadCase{"zero_tip_speed.yaml", "control.max_tip_speed", "0 must be > 0 m/s", false}),
+        BadCase{"zero_tip_speed.yaml", "control.max_tip_speed", "0 must be > 0 m/s", false},
+        BadCase{"large_timestep.yaml", "physics.timestep", "0.05 must be <= 0.01 s", false}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       n = n.substr(0, n.find('.'));
