@@ -5,14 +5,6 @@
 #include <stdexcept>
 
 namespace rcmsim::control {
-namespace {
-
-// the largest acceleration from which the joint can return to zero acceleration at the jerk
-// limit before its velocity has gained `room`
-double brakingBound(double room, double jerk, double dt) { return brakingRate(room, jerk, dt); }
-
-}  // namespace
-
 RateLimiter::RateLimiter(const CommandLimits& limits, double period)
     : limits_(limits), dt_(period) {
   limits_.validate();
@@ -41,8 +33,10 @@ bool RateLimiter::limit(const JointVector& qd_des, JointVector& qd) {
     // the interval of admissible accelerations
     double lo = std::max(a_[i] - J * dt_, -A);
     double hi = std::min(a_[i] + J * dt_, A);
-    hi = std::min(hi, brakingBound(V - v_[i], J, dt_));
-    lo = std::max(lo, -brakingBound(V + v_[i], J, dt_));
+    // brakingRate: the largest acceleration from which the joint returns to zero acceleration
+    // at the jerk limit before its velocity has gained the room left
+    hi = std::min(hi, brakingRate(V - v_[i], J, dt_));
+    lo = std::max(lo, -brakingRate(V + v_[i], J, dt_));
     if (lo > hi) {
       // only reachable from a state the limiter did not make (changed limits): keep the jerk
       lo = hi = std::clamp(0.0, a_[i] - J * dt_, a_[i] + J * dt_);
@@ -53,8 +47,8 @@ bool RateLimiter::limit(const JointVector& qd_des, JointVector& qd) {
     const double e = target - v_[i];
     const double a_des = e / dt_;
     if (active_ && std::abs(e) > 0.5 * J * dt_ * dt_) {
-      const double soft_hi = e > 0.0 ? brakingBound(e, 0.9 * J, dt_) : hi;
-      const double soft_lo = e < 0.0 ? -brakingBound(-e, 0.9 * J, dt_) : lo;
+      const double soft_hi = e > 0.0 ? brakingRate(e, 0.9 * J, dt_) : hi;
+      const double soft_lo = e < 0.0 ? -brakingRate(-e, 0.9 * J, dt_) : lo;
       if (std::max(lo, soft_lo) <= std::min(hi, soft_hi)) {
         lo = std::max(lo, soft_lo);
         hi = std::min(hi, soft_hi);

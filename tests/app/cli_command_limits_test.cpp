@@ -81,7 +81,7 @@ TEST(CommandLimits, SharpCornersRunIsAdmissibleByFiniteDifferences) {
   ScratchDir tmp("limits_sharp");
   const std::string out = tmp / "out";
   const CommandResult r =
-      rcmsim("run '" + kScenarios + "sharp_corners.yaml' --quiet --no-plots --out '" + out + "'", tmp);
+      runShipped("sharp_corners.yaml", "--quiet --no-plots", out, tmp);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const Recorded rec = readCommands(out + "/timeseries.csv");
   ASSERT_GT(rec.qd.size(), 30000u);
@@ -108,10 +108,8 @@ TEST(CommandLimits, ReportModeMeasuresTheUnlimitedCommand) {
   const std::string out = tmp / "out";
   // the first second of the default scenario without limits: the first command from rest
   // jumps to the velocity limit, and expect.admissible fails with exit 4
-  const CommandResult r = rcmsim("run '" + kScenarios +
-                                     "default.yaml' --quiet --no-plots --max-time 1 "
-                                     "--param control.limits=report --out '" + out + "'",
-                                 tmp);
+  const CommandResult r = runShipped(
+      "default.yaml", "--quiet --no-plots --max-time 1 --param control.limits=report", out, tmp);
   EXPECT_EQ(r.status, 4) << r.out << r.err;
   EXPECT_NE(r.err.find("admissible: measured false"), std::string::npos) << r.err;
   const Recorded rec = readCommands(out + "/timeseries.csv");
@@ -128,10 +126,8 @@ TEST(CommandLimits, WatchdogStopBringsTheArmToRestWithinTheLimits) {
   ScratchDir tmp("limits_watchdog");
   const std::string out = tmp / "out";
   // a watchdog limit the insertion is bound to exceed: exit 3, then a controlled stop
-  const CommandResult r = rcmsim("run '" + kScenarios +
-                                     "sharp_corners.yaml' --quiet --no-plots "
-                                     "--param watchdog.rcm_error_limit=3e-6 --out '" + out + "'",
-                                 tmp);
+  const CommandResult r = runShipped(
+      "sharp_corners.yaml", "--quiet --no-plots --param watchdog.rcm_error_limit=3e-6", out, tmp);
   ASSERT_EQ(r.status, 3) << r.out << r.err;
   const std::string json = readFile(out + "/metrics.json");
   EXPECT_GT(jsonNumber(json, "command.stop_steps"), 0.0);
@@ -145,10 +141,8 @@ TEST(CommandLimits, WatchdogStopBringsTheArmToRestWithinTheLimits) {
 TEST(CommandLimits, BadLimitsAreRefusedBeforeAnythingRuns) {
   ScratchDir tmp("limits_bad");
   const std::string out = tmp / "out";
-  const CommandResult r = rcmsim("run '" + kScenarios +
-                                     "default.yaml' --quiet --param "
-                                     "'robot.limits.jerk=[1, 2, 3]' --out '" + out + "'",
-                                 tmp);
+  const CommandResult r =
+      runShipped("default.yaml", "--quiet --param 'robot.limits.jerk=[1, 2, 3]'", out, tmp);
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("robot.limits.jerk"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("expected 7 values"), std::string::npos) << r.err;

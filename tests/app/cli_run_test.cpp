@@ -140,7 +140,7 @@ TEST(CliRun, WatchdogAbortExitsThreeWithIncompleteMetricsAndPlayableVideo) {
 TEST(CliRun, ARunStoppedInTheApproachReportsNullsNotZeros) {
   ScratchDir tmp("run_nulls");
   const std::string out = tmp / "out";
-  const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --no-plots --max-time 2 --out '" + out + "'", tmp);
+  const CommandResult r = runShipped("default.yaml", "--no-plots --max-time 2", out, tmp);
   EXPECT_EQ(r.status, 4) << r.out << r.err;  // its expect thresholds need the insertion
   const std::string m = readFile(out + "/metrics.json");
   EXPECT_NE(m.find("\"duration_s\": null"), std::string::npos) << m;
@@ -170,7 +170,7 @@ TEST(CliRun, AReusedFolderKeepsNoOutputOfTheEarlierRun) {
 
 TEST(CliRun, ANonPositiveMaxTimeIsABadCommandLine) {
   ScratchDir tmp("run_max_time");
-  const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --max-time -1 --out '" + (tmp / "o") + "'", tmp);
+  const CommandResult r = runShipped("default.yaml", "--max-time -1", tmp / "o", tmp);
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("--max-time -1 must be > 0 s"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "o"));
@@ -180,10 +180,8 @@ TEST(CliRun, TheTrocarForceWatchdogAbortsWithExitThree) {
   ScratchDir tmp("run_force_watchdog");
   const std::string out = tmp / "out";
   // sharp_corners touches the ring with about 0.07-0.14 N: a 0.05 N limit trips during insertion
-  const CommandResult r = rcmsim("run '" + kScenarios +
-                                     "sharp_corners.yaml' --quiet --no-plots "
-                                     "--param watchdog.trocar_force_limit=0.05 --out '" + out + "'",
-                                 tmp);
+  const CommandResult r = runShipped(
+      "sharp_corners.yaml", "--quiet --no-plots --param watchdog.trocar_force_limit=0.05", out, tmp);
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("watchdog: trocar force"), std::string::npos) << r.err;
   const std::string m = readFile(out + "/metrics.json");
@@ -196,10 +194,8 @@ TEST(CliRun, AnInverseKinematicsFailureAbortsWithExitThree) {
   ScratchDir tmp("run_ik_failure");
   const std::string out = tmp / "out";
   // the kinematic pose plant cannot follow the approach to an incision 0.8 m out
-  const CommandResult r = rcmsim("run '" + kScenarios +
-                                     "paper_replication.yaml' --quiet --no-plots "
-                                     "--param 'trocar.position=[0.8, 0, 0.25]' --out '" + out + "'",
-                                 tmp);
+  const CommandResult r = runShipped(
+      "paper_replication.yaml", "--quiet --no-plots --param 'trocar.position=[0.8, 0, 0.25]'", out, tmp);
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("inverse kinematics did not converge"), std::string::npos) << r.err;
   const std::string m = readFile(out + "/metrics.json");

@@ -61,6 +61,15 @@ inline CommandResult rcmsim(const std::string& args, const ScratchDir& scratch) 
   return runShell(std::string("'") + RCMSIM_BINARY + "' " + args, scratch);
 }
 
+/// Runs `rcmsim run` on the shipped scenario `file` (in RCMSIM_SCENARIO_DIR) with `options`
+/// (shell-quoted where needed), writing its outputs to `out`.
+inline CommandResult runShipped(const std::string& file, const std::string& options,
+                                const std::string& out, const ScratchDir& scratch) {
+  return rcmsim("run '" + std::string(RCMSIM_SCENARIO_DIR) + "/" + file + "' " + options +
+                    " --out '" + out + "'",
+                scratch);
+}
+
 /// Counts the lines of a string.
 inline int lineCount(const std::string& s) {
   int n = 0;
