@@ -47,6 +47,15 @@ Usage:
                               [--width PX --height PX]
       Draws one sweep.csv column as a heatmap over two swept keys (default: the two axes);
       *_m columns in um, failed points grey, log colours when values span >= 100x.
+  rcmsim compare SCENARIO.yaml --out DIR [--methods M1,M2,...] [--param KEY=VALUE]...
+                                [--jobs N] [--max-time SECONDS] [--no-plots] [--no-expect] [--quiet]
+      Runs the scenario once per controller method (default: task_priority,augmented_jacobian,
+      weighted; docs/controllers.md), in parallel. Writes DIR/<method>/ (as `run` does),
+      DIR/compare.csv (one row per method: metrics and exit status), DIR/compare.md (the same
+      as a table) and DIR/compare_errors.png (RCM and path errors of every method over the
+      insertion). --no-expect skips the scenario's `expect` thresholds (they are usually set
+      for one method). Exits 4 when any method's run failed (aborted or missed an `expect`),
+      naming the first.
   rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]
                       [--jobs N]
       Runs every scenario under the files or folders (*.yaml) as a regression suite: a case
@@ -67,7 +76,8 @@ Exit status:
     over 64 MiB, a run over its step budget or a video over its size): nothing was written
   3 the run aborted (watchdog, MuJoCo warning, non-finite state, a video encoder that failed):
     partial outputs, marked incomplete
-  4 the run completed but an `expect` threshold failed (sweep, test: a point or case failed)
+  4 the run completed but an `expect` threshold failed (sweep, compare, test: a point, method or
+    case failed)
   130, 143 interrupted by SIGINT, SIGTERM: the outputs so far, closed, marked incomplete
 
 Units are SI throughout (m, rad, s, N). Documentation: README.md and docs/ in the source tree.
@@ -117,8 +127,9 @@ int runCommandLine(int argc, char** argv) {
     if (cmd == "sweep-merge") return sweepMergeCommand(args);
     if (cmd == "sweep-plot") return sweepPlotCommand(args);
     if (cmd == "test") return testCommand(args);
+    if (cmd == "compare") return compareCommand(args);
     if (cmd == "baseline") return baselineCommand(args);
-    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, sweep-plot, test, baseline, info; see --help)");
+    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, sweep-plot, compare, test, baseline, info; see --help)");
     return run::toInt(run::ExitCode::kUsage);
   } catch (const std::exception& e) {
     printError(e.what());

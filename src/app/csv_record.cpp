@@ -30,4 +30,14 @@ bool splitCsvRecord(const std::string& line, std::vector<std::string>& fields) {
   return !quoted;
 }
 
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string r = "\"";
+  for (char c : s) {
+    if (c == '"') r += '"';
+    r += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return r + "\"";
+}
+
 }  // namespace rcmsim::app

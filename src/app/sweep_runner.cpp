@@ -36,16 +36,6 @@ const char* kMetricColumns =
     "trocar_force_max_n,trocar_force_rms_n,trocar_displacement_max_m,"
     "rcm_error_trocar_max_m,incision_estimate_error_max_m";
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string r = "\"";
-  for (char c : s) {
-    if (c == '"') r += '"';
-    r += (c == '\n' || c == '\r') ? ' ' : c;
-  }
-  return r + "\"";
-}
-
 std::string num(double x) { return std::isfinite(x) ? formatDouble(x) : std::string(); }
 
 // world models shared between points whose world is the same (same generated MJCF text)

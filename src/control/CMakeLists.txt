@@ -4,5 +4,6 @@ rcmsim_library(NAME control
           alignment_task.cpp approach_task.cpp insertion_task.cpp path.cpp path_follower.cpp
           joint_mapping.cpp kinematic_plant.cpp control_stack.cpp
           command_limits.cpp rate_limiter.cpp command_monitor.cpp speed_scaling.cpp corner_plan.cpp
-          incision_estimator.cpp joint_state_filter.cpp
+          incision_estimator.cpp joint_state_filter.cpp insertion_law.cpp task_priority_law.cpp
+          augmented_jacobian_law.cpp weighted_law.cpp
   PUBLIC_LIBS Eigen3::Eigen)

@@ -35,14 +35,23 @@ const char* toString(ControlStatus status) {
 }
 
 ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path,
-                           const Eigen::Vector3d& p_WR, const ControllerConfig& config)
+                           const Eigen::Vector3d& p_WR, const ControllerConfig& config,
+                           std::unique_ptr<InsertionLaw> law)
     : arm_(arm), tool_(tool), path_(std::move(path)), p_WR_(p_WR), p_WR_nominal_(p_WR), config_(config),
-      follower_(path_), limiter_(config.limits, config.period), corner_(path_) {
+      law_(std::move(law)), follower_(path_), limiter_(config.limits, config.period), corner_(path_) {
   arm_.validate();
   tool_.validate();
   config_.validate();
   if (!p_WR_.allFinite()) throw std::invalid_argument("controller: incision point p_WR is not finite");
   entry_W_ = (path_.point(1) - path_.point(0)).normalized();
+  beta_path_ = config_.beta;
+  if (!law_) {
+    law_ = makeInsertionLaw(config_);
+    paper_law_ = config_.method == ControlMethod::TaskPriority;
+    if (config_.method == ControlMethod::AugmentedJacobian) beta_path_ = -config_.augmented.k_task;
+  }
+  geometry_.alignment = &align_;
+  geometry_.config = &config_;
   mapping_.method = config_.null_space == NullSpaceMethod::Svd ? JointMappingMethod::Svd
                                                                 : JointMappingMethod::Ldlt;
   mapping_.max_damping = config_.dls_max_damping;
@@ -58,6 +67,7 @@ void ControlStack::reset() {
   handover_scale_.reset();
   start_handover_ = false;
   corner_.reset();
+  law_->reset();
   p_WR_ = p_WR_nominal_;
   v_WR_.setZero();
   offset_W_.setZero();
@@ -283,10 +293,17 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   out.v_t_W.setZero();
   out.limited = false;
   out.speed_scale = 1.0;
+  geometry_.R_EW = R_EW;
+  geometry_.ER_E = ER_E;
+  geometry_.ET_E = ET_E;
+  geometry_.TR_E = TR_E;
+  geometry_.a_E = a_E;
+  geometry_.tip_to_incision_m = out.tip_to_incision_m;
   if (phase_ == Phase::Approach && out.tip_to_incision_m < config_.approach_tolerance) {
     phase_ = Phase::Insertion;
     scaling_.reset();  // the path starts from rest
     start_handover_ = enforce();
+    law_->start(geometry_);
   }
   bool insertion_twist = false;
   Eigen::Vector3d v_fixed_W = Eigen::Vector3d::Zero();  // beta d, not time-scaled
@@ -299,7 +316,7 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
                                                 config_.entry_alignment_gain);
     }
   } else if (phase_ == Phase::Insertion) {
-    follower_.step(out.p_WT - offset_W_, config_.beta, config_.v_tissue, config_.path_end_tolerance,
+    follower_.step(out.p_WT - offset_W_, beta_path_, config_.v_tissue, config_.path_end_tolerance,
                    config_.path_window_segments, config_.path_jump_distance, path_out_);
     out.path_error_m = path_out_.projection.distance;
     if (path_out_.at_end) {
@@ -309,8 +326,10 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
       out.v_t_W = path_out_.v_t_W;
       if (enforce()) {
         insertion_twist = true;
-        v_fixed_W = config_.beta * path_out_.projection.d_W;
+        v_fixed_W = beta_path_ * path_out_.projection.d_W;
         v_dir_W = path_out_.alpha * path_out_.projection.K_s;  // turned at vertices below
+      } else if (!paper_law_) {
+        insertion_twist = true;  // tau = tau_f + T_W v_t below
       } else {
         const Eigen::Vector3d v_t_E = R_EW * path_out_.v_t_W;
         tau2 = InsertionTask::twist(v_t_E, TR_E, ET_E, a_E, config_.min_insertion_depth,
@@ -327,13 +346,25 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   const bool feed_forward = !v_WR_.isZero(0.0);
   Twist ff_E = Twist::Zero();
   if (feed_forward) ff_E.head<3>() = R_EW * v_WR_;
+  const bool use_law = phase_ != Phase::Approach && (enforce() || !paper_law_);
+  if (use_law) {
+    geometry_.need_tip_map = insertion_twist;
+    law_->compute(geometry_, law_out_);
+    ins = law_out_.status;
+  }
   if (!enforce()) {
-    // the unlimited controller: eq (34) tau = tau1 + N tau2, then the joint mapping
+    // the unlimited controller: eq (34) tau = tau1 + N tau2 (another law: tau_f + T_W v_t),
+    // then the joint mapping
     if (ins == InsertionStatus::TipAtIncision) status = ControlStatus::TipAtIncision;
     if (ins == InsertionStatus::TipBesideAxis) status = ControlStatus::TipBesideAxis;
     if (ins == InsertionStatus::NonFinite) status = ControlStatus::NumericalFailure;
-    out.twist_E = align_.tau1;
-    out.twist_E.noalias() += align_.N * tau2;
+    if (use_law) {
+      out.twist_E = law_out_.tau_f;
+      if (insertion_twist) out.twist_E.noalias() += law_out_.T_W * out.v_t_W;
+    } else {
+      out.twist_E = align_.tau1;
+      out.twist_E.noalias() += align_.N * tau2;
+    }
     if (feed_forward) out.twist_E += ff_E;
     if (!out.twist_E.allFinite()) {
       hold(ControlStatus::NumericalFailure, out);
@@ -348,6 +379,7 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
     out.damping = m.damping;
     out.twist_E *= m.scale;  // the twist actually commanded
     out.status = status;
+    if (use_law) law_->advance(out.v_t_W, m.scale, config_.period);
     return;
   }
 
@@ -378,31 +410,14 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
     f.setZero();
     out.twist_E = tau;
   } else {
-    // Insertion or Done: the alignment and the self-motion are never scaled
-    inverse_.apply(align_.tau1, f);
+    // Insertion or Done: the law's own part (the alignment) and the self-motion are never scaled
+    inverse_.apply(law_out_.tau_f, f);
     f += inverse_.selfMotion();
     g.setZero();
-    out.twist_E = align_.tau1;
+    out.twist_E = law_out_.tau_f;
     if (insertion_twist) {
-      // M_W: world tip velocity -> joint velocity through the insertion task, N and J#
-      Eigen::Matrix<double, 6, 3> T_E;
-      // between min_insertion_depth d0 and 2 d0 the full law is blended in smoothly over the
-      // axial-only one it replaces, so that the lateral motion does not start with a step
-      const double d0 = config_.min_insertion_depth;
-      const double x = d0 > 0.0 ? (out.tip_to_incision_m - d0) / d0 : 1.0;
-      const double w_full = x <= 0.0 ? 0.0 : (x >= 1.0 ? 1.0 : x * x * (3.0 - 2.0 * x));
-      for (int c = 0; c < 3; ++c) {
-        const Eigen::Vector3d e_E = R_EW.col(c);  // world axis c in E
-        T_E.col(c) = InsertionTask::twist(e_E, TR_E, ET_E, a_E, d0, config_.min_axial_cosine, ins);
-        if (w_full < 1.0 && ins == InsertionStatus::Ok) {
-          InsertionStatus axial_status = InsertionStatus::Ok;
-          const Twist axial =
-              InsertionTask::twist(e_E, TR_E, ET_E, a_E, std::numeric_limits<double>::infinity(),
-                                   config_.min_axial_cosine, axial_status);
-          T_E.col(c) = w_full * T_E.col(c) + (1.0 - w_full) * axial;
-        }
-      }
-      NT.noalias() = align_.N * T_E;  // world tip velocity -> flange twist
+      // M_W: world tip velocity -> joint velocity through the law's tip map and J#
+      NT = law_out_.T_W;  // world tip velocity -> flange twist
       for (int c = 0; c < 3; ++c) {
         JointVector col;
         inverse_.apply(NT.col(c), col);
@@ -444,6 +459,7 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   }
   if (feed_forward) out.twist_E.noalias() += out.velocity_scale * ff_E;
   out.status = status;
+  if (use_law) law_->advance(out.v_t_W, out.velocity_scale, config_.period);
 }
 
 }  // namespace rcmsim::control

@@ -24,6 +24,15 @@ void nonNegative(const char* field, double value, const char* unit) {
 
 }  // namespace
 
+const char* toString(ControlMethod method) {
+  switch (method) {
+    case ControlMethod::TaskPriority: return "task_priority";
+    case ControlMethod::AugmentedJacobian: return "augmented_jacobian";
+    case ControlMethod::Weighted: return "weighted";
+  }
+  return "unknown";
+}
+
 void ControllerConfig::validate() const {
   positive("lambda", lambda, "1/s");
   positive("approach_gain", approach_gain, "1/s");
@@ -59,6 +68,17 @@ void ControllerConfig::validate() const {
   positive("max_tool_angular_speed", max_tool_angular_speed, "rad/s");
   positive("corner_tolerance", corner_tolerance, "m");
   positive("speed_ramp_time_constants", speed_ramp_time_constants, "(time constants 1/lambda)");
+  if (method != ControlMethod::TaskPriority && method != ControlMethod::AugmentedJacobian &&
+      method != ControlMethod::Weighted) {
+    fail("method", static_cast<double>(static_cast<int>(method)),
+         "TaskPriority, AugmentedJacobian or Weighted");
+  }
+  positive("augmented.k_task", augmented.k_task, "1/s");
+  positive("augmented.k_rcm", augmented.k_rcm, "1/s");
+  positive("augmented.damping", augmented.damping, "m");
+  positive("weighted.w_rcm", weighted.w_rcm, "(dimensionless)");
+  positive("weighted.w_path", weighted.w_path, "(dimensionless)");
+  positive("weighted.damping", weighted.damping, "m");
   if (!std::isfinite(limit_margin) || !(limit_margin > 0.0 && limit_margin <= 1.0)) {
     fail("limit_margin", limit_margin, "in (0, 1]");
   }

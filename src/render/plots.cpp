@@ -209,6 +209,69 @@ void writeErrorPlot(const std::string& png_path, const std::vector<double>& t_s,
   canvas.savePng(png_path);
 }
 
+void writeCompareErrorPlot(const std::string& png_path, const std::vector<ErrorSeries>& runs,
+                           const PlotOptions& options) {
+  checkOptions(options);
+  static constexpr float kPalette[8][3] = {{0.85f, 0.10f, 0.10f}, {0.10f, 0.25f, 0.90f},
+                                           {0.05f, 0.55f, 0.15f}, {0.60f, 0.20f, 0.70f},
+                                           {0.95f, 0.55f, 0.05f}, {0.0f, 0.0f, 0.0f},
+                                           {0.20f, 0.70f, 0.80f}, {0.55f, 0.35f, 0.15f}};
+  if (runs.empty() || runs.size() > 8) {
+    throw RenderError("compare plot: need 1 to 8 runs, got " + std::to_string(runs.size()));
+  }
+  detail::PlotCanvas canvas(options.width, options.height);
+  canvas.clear();
+  const int half = options.width / 2;
+  for (int panel = 0; panel < 2; ++panel) {
+    auto fig = detail::makePrintFigure();
+    mjvFigure& f = *fig;
+    setText(f.title, sizeof(f.title),
+            panel == 0 ? "(a) RCM error, insertion: log10(error / um)"
+                       : "(b) path error, insertion: log10(error / um)");
+    setText(f.xlabel, sizeof(f.xlabel), "time [s]");
+    setText(f.xformat, sizeof(f.xformat), "%.3g");
+    setText(f.yformat, sizeof(f.yformat), "%.1f");
+    Range xr;
+    Range yr;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const ErrorSeries& run = runs[r];
+      const std::vector<double>& err = panel == 0 ? run.rcm_error_m : run.path_error_m;
+      if (err.size() != run.t_s.size()) {
+        throw RenderError("compare plot: " + run.name + ": " + std::to_string(run.t_s.size()) +
+                          " times but " + std::to_string(err.size()) + " errors");
+      }
+      setLine(f, static_cast<int>(r), (run.name + " ").c_str(), kPalette[r]);
+      if (run.t_switch_s < 0.0) continue;
+      const std::size_t begin = static_cast<std::size_t>(
+          std::lower_bound(run.t_s.begin(), run.t_s.end(), run.t_switch_s) - run.t_s.begin());
+      std::vector<float> y(err.size(), 0.0f);
+      for (std::size_t i = begin; i < err.size(); ++i) {
+        if (!std::isfinite(err[i]) || !std::isfinite(run.t_s[i])) {
+          throw RenderError("compare plot: " + run.name + ": sample " + std::to_string(i) +
+                            " is not finite");
+        }
+        y[i] = static_cast<float>(std::log10(std::max(std::abs(err[i]) * 1e6, 1e-3)));
+        xr.add(run.t_s[i]);
+        yr.add(y[i]);
+      }
+      if (begin < err.size()) fillSeries(f, static_cast<int>(r), run.t_s, y, begin, err.size());
+    }
+    if (!(xr.hi > xr.lo)) xr = Range{0.0, 1.0};
+    if (!(yr.hi >= yr.lo)) yr = Range{0.0, 1.0};
+    yr.lo = std::floor(yr.lo);
+    yr.hi = std::ceil(yr.hi);
+    if (!(yr.hi > yr.lo)) yr.hi = yr.lo + 1.0;
+    f.range[0][0] = static_cast<float>(xr.lo);
+    f.range[0][1] = static_cast<float>(xr.hi);
+    f.range[1][0] = static_cast<float>(yr.lo);
+    f.range[1][1] = static_cast<float>(yr.hi);
+    canvas.figure(panel == 0 ? mjrRect{0, 0, half, options.height}
+                             : mjrRect{half, 0, options.width - half, options.height},
+                  &f);
+  }
+  canvas.savePng(png_path);
+}
+
 void writePathPlot(const std::string& png_path, const std::vector<Eigen::Vector3d>& ref_points_W,
                    const std::vector<Eigen::Vector3d>& tip_points_W,
                    const Eigen::Vector3d& origin_W, const PlotOptions& options) {

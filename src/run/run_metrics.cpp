@@ -101,6 +101,7 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("scenario").value(m.scenario);
   w.key("mode").value(m.mode);
   w.key("integration").value(m.integration);
+  w.key("controller").value(m.controller);
   w.key("completed").value(m.completed);
   if (m.abort_reason.empty()) {
     w.key("abort_reason").null();
@@ -112,6 +113,7 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("wall_time_s").value(m.wall_time_s);
   w.key("realtime_factor").value(m.realtimeFactor());
   w.key("plant_wall_time_s").value(m.plant_wall_time_s);
+  w.key("controller_wall_time_s").value(m.controller_wall_time_s);
   w.key("control_steps").value(m.control_steps);
   w.key("seed").value(static_cast<long long>(m.seed));
   w.key("approach").beginObject();

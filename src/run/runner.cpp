@@ -86,6 +86,19 @@ control::ControllerConfig controllerConfigFor(const scenario::Scenario& s,
   c.max_tip_speed = s.control.max_tip_speed;
   c.max_tool_angular_speed = s.control.max_tool_angular_speed;
   c.corner_tolerance = s.control.corner_tolerance;
+  switch (s.control.method) {
+    case scenario::ControlMethodKind::kTaskPriority: c.method = control::ControlMethod::TaskPriority; break;
+    case scenario::ControlMethodKind::kAugmentedJacobian:
+      c.method = control::ControlMethod::AugmentedJacobian;
+      break;
+    case scenario::ControlMethodKind::kWeighted: c.method = control::ControlMethod::Weighted; break;
+  }
+  c.augmented.k_task = s.control.augmentedKTask();
+  c.augmented.k_rcm = s.control.augmentedKRcm();
+  c.augmented.damping = s.control.augmented_damping;
+  c.weighted.w_rcm = s.control.weighted_w_rcm;
+  c.weighted.w_path = s.control.weighted_w_path;
+  c.weighted.damping = s.control.weighted_damping;
   return c;
 }
 
@@ -106,7 +119,12 @@ sim::WorldConfig worldConfigFor(const scenario::Scenario& s) {
   return w;
 }
 
-Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::MjModelShared world)
+std::unique_ptr<control::Controller> makeController(const ControllerContext& c) {
+  return std::make_unique<control::ControlStack>(c.arm, c.tool, c.path, c.p_WR, c.config);
+}
+
+Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::MjModelShared world,
+               const ControllerFactory& factory)
     : scenario_(s), model_dir_(model_dir.empty() ? findModelDir() : model_dir), world_(std::move(world)) {
   // the arm, checked against the scenario (joint limits, reach)
   arm_ = description::loadArmModelFromUrdf(model_dir_ + "/arm.urdf");
@@ -116,8 +134,10 @@ Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::M
   control::Path path(scenario::pathPointsWorld(scenario_));
   const control::ControllerConfig cfg = controllerConfigFor(scenario_, arm_);
   cfg.validate();
-  stack_ = std::make_unique<control::ControlStack>(arm_, scenario_.toolModel(), std::move(path),
-                                                   scenario_.trocar.position, cfg);
+  const control::ToolModel tool = scenario_.toolModel();
+  const ControllerContext context{arm_, tool, path, scenario_.trocar.position, cfg};
+  stack_ = factory ? factory(context) : makeController(context);
+  if (!stack_) throw std::invalid_argument("controller factory returned no controller");
 
   // the plant
   if (scenario_.mode == scenario::Mode::kDynamic) {
@@ -216,6 +236,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   control::KinematicsData true_kin;
   const control::ToolModel tool = s.toolModel();
   m.seed = s.seed;
+  m.controller = stack_->name();
   // the plant moves by one period under the command, `command_delay` periods late
   control::JointStateFilter joint_filter(s.control.period, s.sensing.joint_filter_cutoff);
   control::JointVector qd_applied = control::JointVector::Zero();  // over the last period
@@ -237,6 +258,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   m.end_reason = "duration";
 
   std::chrono::steady_clock::duration plant_time{0};
+  std::chrono::steady_clock::duration controller_time{0};
   const auto wall_start = std::chrono::steady_clock::now();
   long long k = 0;
   double t = 0.0;
@@ -261,7 +283,9 @@ RunMetrics Runner::run(const RunOptions& opt) {
       stack_->setIncisionEstimate(estimator.position(), estimator.velocity());
     }
     if (s.sensing.joint_filter_cutoff > 0.0) q_sensed = joint_filter.update(q_sensed, qd_applied);
+    const auto controller_start = std::chrono::steady_clock::now();
     stack_->step(q_sensed, res);
+    controller_time += std::chrono::steady_clock::now() - controller_start;
     monitor.add(res.qd_cmd);
     if (res.limited) ++m.limited_steps;
 
@@ -432,6 +456,7 @@ RunMetrics Runner::run(const RunOptions& opt) {
   if (csv) csv->finish();
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   m.plant_wall_time_s = std::chrono::duration<double>(plant_time).count();
+  m.controller_wall_time_s = std::chrono::duration<double>(controller_time).count();
   m.control_steps = k + 1;
   m.sim_time_s = t;
   // the insertion ends at the path's end, before the settle steps

@@ -102,6 +102,24 @@ void Scenario::validate() const {
   c.positive("control.max_tip_speed", control.max_tip_speed, "m/s");
   c.positive("control.max_tool_angular_speed", control.max_tool_angular_speed, "rad/s");
   c.positive("control.corner_tolerance", control.corner_tolerance, "m");
+  if (control.augmented_k_task) {
+    c.positive("control.augmented.k_task", *control.augmented_k_task, "1/s");
+    c.eulerStable("control.augmented.k_task", *control.augmented_k_task, control.period);
+  }
+  if (control.augmented_k_rcm) {
+    c.positive("control.augmented.k_rcm", *control.augmented_k_rcm, "1/s");
+    c.eulerStable("control.augmented.k_rcm", *control.augmented_k_rcm, control.period);
+  }
+  c.positive("control.augmented.damping", control.augmented_damping, "m");
+  if (control.augmented_damping > 0.1)
+    c.fail("control.augmented.damping", formatNumber(control.augmented_damping) + " must be <= 0.1 m");
+  c.positive("control.weighted.w_rcm", control.weighted_w_rcm, "(dimensionless)");
+  if (control.weighted_w_rcm > 1e6)
+    c.fail("control.weighted.w_rcm", formatNumber(control.weighted_w_rcm) + " must be <= 1e6");
+  c.positive("control.weighted.w_path", control.weighted_w_path, "(dimensionless)");
+  if (control.weighted_w_path > 1e6)
+    c.fail("control.weighted.w_path", formatNumber(control.weighted_w_path) + " must be <= 1e6");
+  c.positive("control.weighted.damping", control.weighted_damping, "m");
 
   // physics: the control period is a whole number of MuJoCo steps
   c.positive("physics.timestep", physics.timestep, "s");

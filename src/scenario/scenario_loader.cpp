@@ -151,7 +151,39 @@ void readControl(const YamlContext& ctx, const YAML::Node& m, ControlConfig& c) 
   checkKeys(ctx, m, "control",
             {"period", "lambda", "approach_gain", "beta", "v_tissue", "approach_tolerance",
              "entry_alignment_gain", "nullspace", "damping", "joint_limit_gain", "limits",
-             "max_tip_speed", "max_tool_angular_speed", "corner_tolerance", "incision_estimate"});
+             "max_tip_speed", "max_tool_angular_speed", "corner_tolerance", "incision_estimate",
+             "method", "augmented", "weighted"});
+  ifPresent(m, "method", [&](const YAML::Node& n) {
+    c.method = readEnum<ControlMethodKind>(
+        ctx, n, "control.method",
+        {{"task_priority", ControlMethodKind::kTaskPriority},
+         {"augmented_jacobian", ControlMethodKind::kAugmentedJacobian},
+         {"weighted", ControlMethodKind::kWeighted}});
+  });
+  ifPresent(m, "augmented", [&](const YAML::Node& am) {
+    checkKeys(ctx, am, "control.augmented", {"k_task", "k_rcm", "damping"});
+    ifPresent(am, "damping", [&](const YAML::Node& n) {
+      c.augmented_damping = readDouble(ctx, n, "control.augmented.damping", "m");
+    });
+    ifPresent(am, "k_task", [&](const YAML::Node& n) {
+      c.augmented_k_task = readDouble(ctx, n, "control.augmented.k_task", "1/s");
+    });
+    ifPresent(am, "k_rcm", [&](const YAML::Node& n) {
+      c.augmented_k_rcm = readDouble(ctx, n, "control.augmented.k_rcm", "1/s");
+    });
+  });
+  ifPresent(m, "weighted", [&](const YAML::Node& wm) {
+    checkKeys(ctx, wm, "control.weighted", {"w_rcm", "w_path", "damping"});
+    ifPresent(wm, "w_rcm", [&](const YAML::Node& n) {
+      c.weighted_w_rcm = readDouble(ctx, n, "control.weighted.w_rcm", "(dimensionless)");
+    });
+    ifPresent(wm, "w_path", [&](const YAML::Node& n) {
+      c.weighted_w_path = readDouble(ctx, n, "control.weighted.w_path", "(dimensionless)");
+    });
+    ifPresent(wm, "damping", [&](const YAML::Node& n) {
+      c.weighted_damping = readDouble(ctx, n, "control.weighted.damping", "m");
+    });
+  });
   ifPresent(m, "period",
             [&](const YAML::Node& n) { c.period = readDouble(ctx, n, "control.period", "s"); });
   ifPresent(m, "lambda",

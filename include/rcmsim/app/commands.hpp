@@ -25,6 +25,10 @@ int sweepMergeCommand(const Args& args);
 /// `rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png`: a heatmap of two swept keys.
 int sweepPlotCommand(const Args& args);
 
+/// `rcmsim compare SCENARIO --out DIR [--methods A,B] ...`: one scenario under several
+/// controller methods, side by side.
+int compareCommand(const Args& args);
+
 /// `rcmsim test PATH... [--baseline DIR] [--junit FILE] ...`: scenarios as a regression suite.
 int testCommand(const Args& args);
 /// `rcmsim baseline PATH... --out DIR`: stores the metrics that `test --baseline` compares with.

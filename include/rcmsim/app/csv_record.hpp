@@ -11,4 +11,8 @@ namespace rcmsim::app {
 /// when a quote is left open (a record cut in the middle).
 bool splitCsvRecord(const std::string& line, std::vector<std::string>& fields);
 
+/// One field as splitCsvRecord() reads it back: quoted when it holds a comma, a quote or a
+/// newline (newlines become spaces).
+std::string csvField(const std::string& s);
+
 }  // namespace rcmsim::app

@@ -12,6 +12,38 @@ enum class NullSpaceMethod {
   Svd,       ///< JacobiSVD of L: rank-aware pseudo-inverse and N = I - V_r V_r^T
 };
 
+/// Which law resolves the RCM and the tip path in the insertion phase (docs/controllers.md).
+/// All three share the approach, the phases, the path follower, the command limits and the
+/// joint mapping; they differ in how the flange twist is made from the RCM error and the tip
+/// velocity the path asks for.
+enum class ControlMethod {
+  TaskPriority,       ///< the paper: the tip task in the null space of the alignment task
+  AugmentedJacobian,  ///< Aghakhani et al. 2013: tip and RCM point stacked, lambda a variable
+  Weighted,           ///< one damped weighted least-squares solve over RCM and tip tasks
+};
+
+/// Returns "task_priority", "augmented_jacobian" or "weighted".
+const char* toString(ControlMethod method);
+
+/// Gains of ControlMethod::AugmentedJacobian. The defaults are the task-priority defaults of the
+/// same roles (k_task = -beta, k_rcm = lambda), so that a comparison runs at equal bandwidth.
+struct AugmentedJacobianGains {
+  double k_task{10.0};  ///< 1/s, tip return-to-path gain (the follower's -beta for this method)
+  double k_rcm{10.0};   ///< 1/s, RCM point gain: p_rcm -> R as exp(-k_rcm t)
+  double damping{5e-3};  ///< m, DLS damping mu0 of J_a, and the smallest singular value below
+                         ///< which it starts
+};
+
+/// Weights of ControlMethod::Weighted: minimise
+///   w_rcm^2 |d(|ER| e1)/dt + lambda |ER| e1|^2 + w_path^2 |v_T - v_t|^2 + damping^2 |tau|^2.
+/// Both tasks are in m/s (|ER| e1 is the tool's lateral offset at R to first order), so the
+/// weights are dimensionless; only their ratio and the damping matter.
+struct WeightedGains {
+  double w_rcm{10.0};     ///< 1, weight of the RCM (alignment) task
+  double w_path{1.0};     ///< 1, weight of the tip-velocity task
+  double damping{5e-3};   ///< m (mixed units of the stacked task matrix), Tikhonov damping
+};
+
 /// Gains, tolerances and guard thresholds of ControlStack. The defaults are the paper's
 /// experiment (control period 0.1 s): lambda 10, approach gain 0.3, beta -10, v_tissue 3 mm/s,
 /// approach tolerance 0.1 mm. With lambda*dt = 1 and beta*dt = -1 those gains are dead-beat for
@@ -46,6 +78,9 @@ struct ControllerConfig {
                                      ///< feedback's own changes); the safety net uses all
   double speed_ramp_time_constants{5.0};  ///< 1, Enforce: the path speed goes from rest to
                                           ///< v_tissue in no less than this many 1/lambda
+  ControlMethod method{ControlMethod::TaskPriority};  ///< the insertion law (docs/controllers.md)
+  AugmentedJacobianGains augmented{};  ///< method AugmentedJacobian only
+  WeightedGains weighted{};            ///< method Weighted only
   int path_window_segments{16};      ///< 1, segments searched ahead of the current one per step
   double path_jump_distance{0.005};  ///< m, window distance above which a global search is done
 

@@ -23,6 +23,21 @@ void writeErrorPlot(const std::string& png_path, const std::vector<double>& t_s,
                     const std::vector<double>& rcm_error_m, const std::vector<double>& path_error_m,
                     double t_switch_s, const PlotOptions& options = {});
 
+/// One run's error series for writeCompareErrorPlot().
+struct ErrorSeries {
+  std::string name;                  ///< legend label (e.g. the controller method)
+  std::vector<double> t_s;           ///< s, increasing
+  std::vector<double> rcm_error_m;   ///< m
+  std::vector<double> path_error_m;  ///< m
+  double t_switch_s{-1.0};           ///< s, first insertion sample (< 0: never)
+};
+
+/// Writes compare_errors.png: (a) the RCM error and (b) the path error over the insertion phase
+/// (t >= each run's t_switch_s), log10 of um, one curve per run (at most 8). A run that never
+/// reached the insertion has no curve. Throws RenderError on bad inputs or a failed write.
+void writeCompareErrorPlot(const std::string& png_path, const std::vector<ErrorSeries>& runs,
+                           const PlotOptions& options = {});
+
 /// Writes path.png-style plot: reference path (blue) and actual tool-tip trajectory (black) in
 /// two projections of the world frame, x-z (left) and y-z (right), in mm relative to origin_W
 /// (e.g. the incision point), with equal scales on both axes, like the paper's Fig. 4b.

@@ -24,6 +24,7 @@ struct RunMetrics {
   double sim_time_s{0.0};           ///< s, simulated time at the end
   double wall_time_s{0.0};          ///< s, wall-clock time of the control loop
   double plant_wall_time_s{0.0};    ///< s, of which inside the plant's step() (the physics)
+  double controller_wall_time_s{0.0};  ///< s, of which inside the controller's step()
   long long control_steps{0};       ///< control steps executed
 
   double approach_duration_s{0.0};        ///< s, time spent in the approach phase
@@ -44,6 +45,7 @@ struct RunMetrics {
   /// (dynamic only)
   RunningStats rcm_error_trocar_m;
   int seed{1};                       ///< the scenario's seed (sensing noise)
+  std::string controller{"task_priority"};  ///< the controller's name (control.method)
   bool has_trocar{false};            ///< dynamic mode: trocar statistics are meaningful
   // the joint command against the limits (finite differences from rest, every step run)
   std::string limits_mode{"enforce"};  ///< "enforce" | "report" (control.limits)

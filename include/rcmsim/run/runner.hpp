@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -59,6 +60,24 @@ struct RunOptions {
 void checkStepBudget(const scenario::Scenario& s, std::optional<double> max_sim_time,
                      long long max_steps);
 
+/// What a controller is built from: the scenario's arm, tool, reference path (m, world), nominal
+/// incision point (m, world) and controller configuration (gains, limits, period).
+struct ControllerContext {
+  const control::ArmModel& arm;
+  const control::ToolModel& tool;
+  const control::Path& path;
+  const Eigen::Vector3d& p_WR;
+  const control::ControllerConfig& config;
+};
+
+/// Builds the controller a Runner drives. An empty factory builds control::ControlStack with
+/// the scenario's control.method (makeController()).
+using ControllerFactory =
+    std::function<std::unique_ptr<control::Controller>(const ControllerContext& context)>;
+
+/// The shipped controller for a context: control::ControlStack with context.config.method.
+std::unique_ptr<control::Controller> makeController(const ControllerContext& context);
+
 /// Prepares and runs one scenario. The constructor does every check that needs no output
 /// (the scenario against the arm, the path, the world model in dynamic mode) and throws on bad
 /// input, so that nothing is written for a bad scenario. run() may be called once.
@@ -76,8 +95,11 @@ class Runner {
   /// Loads the arm model from `model_dir` (empty: findModelDir()) and builds controller and
   /// plant. Throws scenario::ScenarioError, description::UrdfError, sim::WorldError or
   /// std::invalid_argument / std::runtime_error with a one-line message on bad input.
+  /// `factory` (optional) builds a user's controller instead of the scenario's control.method;
+  /// it must return a controller for the context's path and configuration (it may throw
+  /// std::invalid_argument with a one-line message).
   explicit Runner(const scenario::Scenario& scenario, const std::string& model_dir = "",
-                  sim::MjModelShared world = nullptr);
+                  sim::MjModelShared world = nullptr, const ControllerFactory& factory = {});
   ~Runner();
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
@@ -89,6 +111,8 @@ class Runner {
   sim::MjModelShared worldModel();
   /// The reference path in the world (m).
   const control::Path& path() const { return stack_->path(); }
+  /// The controller.
+  const control::Controller& controller() const { return *stack_; }
   /// The scenario.
   const scenario::Scenario& scenario() const { return scenario_; }
   /// The models folder used.
@@ -98,7 +122,7 @@ class Runner {
   scenario::Scenario scenario_;
   std::string model_dir_;
   control::ArmModel arm_;
-  std::unique_ptr<control::ControlStack> stack_;
+  std::unique_ptr<control::Controller> stack_;
   sim::MjModelShared world_;
   std::unique_ptr<sim::DynamicPlant> dynamic_;
   std::unique_ptr<control::KinematicPlant> kinematic_;

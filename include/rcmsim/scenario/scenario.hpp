@@ -28,6 +28,8 @@ enum class PathFrame { kTrocar, kWorld };
 enum class PathType { kPolyline, kHelix, kCircle, kCsv };
 /// `control.incision_estimate`: where the controller takes the incision point from.
 enum class IncisionEstimate { kNominal, kMeasured };
+/// `control.method`: the insertion law (docs/controllers.md).
+enum class ControlMethodKind { kTaskPriority, kAugmentedJacobian, kWeighted };
 /// `output.camera`: the video camera.
 enum class CameraView { kOverview, kIncision, kFree };
 
@@ -57,6 +59,18 @@ struct ControlConfig {
   // nominal: trocar.position (+ registration error), fixed; measured: the trocar's position read
   // each step (dynamic mode; see sensing), docs/disturbances.md
   IncisionEstimate incision_estimate{IncisionEstimate::kNominal};
+  ControlMethodKind method{ControlMethodKind::kTaskPriority};  // task_priority | augmented_jacobian | weighted
+  // control.augmented (augmented_jacobian only); unset: -beta and lambda, equal bandwidth
+  std::optional<double> augmented_k_task;  // 1/s, tip return-to-path gain (> 0, k*period <= 2)
+  std::optional<double> augmented_k_rcm;   // 1/s, RCM point gain (> 0, k*period <= 2)
+  double augmented_damping{5e-3};          // m, DLS damping of the augmented Jacobian (> 0)
+  // control.weighted (weighted only)
+  double weighted_w_rcm{10.0};     // 1, RCM task weight (> 0)
+  double weighted_w_path{1.0};     // 1, tip task weight (> 0)
+  double weighted_damping{5e-3};   // m, Tikhonov damping of the solve (> 0)
+  /// k_task and k_rcm as used: the set values, else -beta and lambda.
+  double augmentedKTask() const { return augmented_k_task.value_or(-beta); }
+  double augmentedKRcm() const { return augmented_k_rcm.value_or(lambda); }
 };
 /// `sensing:` section: what the controller reads, and how late (docs/disturbances.md).
 struct SensingConfig {
