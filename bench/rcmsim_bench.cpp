@@ -31,11 +31,13 @@ struct InsertionState {
   control::JointVector q;
 };
 
-InsertionState makeInsertionState(control::NullSpaceMethod method) {
+InsertionState makeInsertionState(control::NullSpaceMethod method,
+                                  control::ControlMethod law = control::ControlMethod::TaskPriority) {
   scenario::Scenario s = scenario::loadScenario(kScenarios + "/default.yaml");
   const control::ArmModel arm = description::loadArmModelFromUrdf(kModels + "/arm.urdf");
   control::ControllerConfig cfg = run::controllerConfigFor(s, arm);
   cfg.null_space = method;
+  cfg.method = law;
   InsertionState st;
   st.stack = std::make_unique<control::ControlStack>(arm, s.toolModel(),
                                                      control::Path(scenario::pathPointsWorld(s)),
@@ -54,8 +56,9 @@ InsertionState makeInsertionState(control::NullSpaceMethod method) {
   return st;
 }
 
-void controllerStep(benchmark::State& state, control::NullSpaceMethod method) {
-  InsertionState st = makeInsertionState(method);
+void controllerStep(benchmark::State& state, control::NullSpaceMethod method,
+                    control::ControlMethod law = control::ControlMethod::TaskPriority) {
+  InsertionState st = makeInsertionState(method, law);
   control::ControlStepResult res;
   for (auto _ : state) {
     st.stack->step(st.q, res);
@@ -71,6 +74,17 @@ BENCHMARK(BM_ControllerStep_Analytic);
 
 void BM_ControllerStep_SVD(benchmark::State& state) { controllerStep(state, control::NullSpaceMethod::Svd); }
 BENCHMARK(BM_ControllerStep_SVD);
+
+// one step of each control.method (docs/controllers.md); task_priority is BM_ControllerStep_Analytic
+void BM_ControllerStep_AugmentedJacobian(benchmark::State& state) {
+  controllerStep(state, control::NullSpaceMethod::Analytic, control::ControlMethod::AugmentedJacobian);
+}
+BENCHMARK(BM_ControllerStep_AugmentedJacobian);
+
+void BM_ControllerStep_Weighted(benchmark::State& state) {
+  controllerStep(state, control::NullSpaceMethod::Analytic, control::ControlMethod::Weighted);
+}
+BENCHMARK(BM_ControllerStep_Weighted);
 
 void BM_Kinematics(benchmark::State& state) {
   const control::ArmModel arm = description::loadArmModelFromUrdf(kModels + "/arm.urdf");

@@ -33,7 +33,7 @@ namespace rcmsim::control {
 namespace {
 
 class AllocationTest
-    : public ::testing::TestWithParam<std::tuple<NullSpaceMethod, PlantMode, LimitMode>> {};
+    : public ::testing::TestWithParam<std::tuple<NullSpaceMethod, PlantMode, LimitMode, ControlMethod>> {};
 
 TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
   const ArmModel arm = test::loadArm();
@@ -42,6 +42,7 @@ TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
   ControllerConfig cfg;
   cfg.null_space = std::get<0>(GetParam());
   cfg.limit_mode = std::get<2>(GetParam());  // Enforce: speed scaling, corner plan, safety net
+  cfg.method = std::get<3>(GetParam());      // every shipped insertion law
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));
   ControlStack stack(arm, tool, Path(test::replicationPathPoints(p_WR, a_W)), p_WR, cfg);
@@ -78,7 +79,10 @@ TEST(AllocationCounter, CountsAllocations) {
 INSTANTIATE_TEST_SUITE_P(Variants, AllocationTest,
                          ::testing::Combine(::testing::Values(NullSpaceMethod::Analytic, NullSpaceMethod::Svd),
                                             ::testing::Values(PlantMode::Joint, PlantMode::Pose),
-                                            ::testing::Values(LimitMode::Report, LimitMode::Enforce)));
+                                            ::testing::Values(LimitMode::Report, LimitMode::Enforce),
+                                            ::testing::Values(ControlMethod::TaskPriority,
+                                                              ControlMethod::AugmentedJacobian,
+                                                              ControlMethod::Weighted)));
 
 }  // namespace
 }  // namespace rcmsim::control
