@@ -286,6 +286,15 @@ RunMetrics Runner::run(const RunOptions& opt) {
     const auto controller_start = std::chrono::steady_clock::now();
     stack_->step(q_sensed, res);
     controller_time += std::chrono::steady_clock::now() - controller_start;
+    if (!res.qd_cmd.allFinite() || !res.twist_E.allFinite()) {
+      // a controller that breaks its contract (a user's, through a ControllerFactory): the run
+      // ends here, at the last state every output holds, and the command is never applied
+      char bad[160];
+      std::snprintf(bad, sizeof bad, "controller %s: non-finite command at t = %.3f s",
+                    stack_->name(), t);
+      m.abort_reason = bad;
+      break;
+    }
     monitor.add(res.qd_cmd);
     if (res.limited) ++m.limited_steps;
 
