@@ -64,6 +64,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/scenario)
 add_subdirectory(src/run)
 add_subdirectory(src/render)
+add_subdirectory(src/plot)
 add_subdirectory(src/app)
 add_subdirectory(src/cli)
 

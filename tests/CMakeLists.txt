@@ -4,6 +4,7 @@ add_subdirectory(sim)
 add_subdirectory(scenario)
 add_subdirectory(run)
 add_subdirectory(render)
+add_subdirectory(plot)
 add_subdirectory(app)
 add_subdirectory(install)
 

@@ -7,7 +7,7 @@ set -eu
 
 PACKAGES="build-essential cmake pkg-config git
 libmujoco-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libosmesa6-dev liblodepng-dev
-libgtest-dev googletest libbenchmark-dev ffmpeg python3"
+libgtest-dev googletest libbenchmark-dev ffmpeg python3 gnuplot-nox fonts-dejavu-core"
 if [ "${1:-}" = "--fuzz" ]; then
   PACKAGES="$PACKAGES clang libclang-rt-14-dev"
 fi

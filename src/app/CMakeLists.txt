@@ -4,5 +4,5 @@ rcmsim_library(NAME app
           run_command.cpp sweep_grid.cpp sweep_runner.cpp sweep_command.cpp sweep_plot.cpp
           regression_suite.cpp suite_command.cpp interrupt.cpp csv_record.cpp
           compare_command.cpp
-  PUBLIC_LIBS rcmsim::run rcmsim::render Threads::Threads)
+  PUBLIC_LIBS rcmsim::run rcmsim::render rcmsim::plot Threads::Threads)
 target_compile_definitions(rcmsim_app PRIVATE RCMSIM_VERSION="${PROJECT_VERSION}")

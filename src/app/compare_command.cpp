@@ -19,7 +19,7 @@
 #include "rcmsim/app/plot_collector.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/sweep_grid.hpp"
-#include "rcmsim/render/plots.hpp"
+#include "rcmsim/plot/run_figures.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
 #include "rcmsim/run/runner.hpp"
@@ -219,8 +219,16 @@ int compareCommand(const Args& raw) {
   const scenario::Scenario& s0 = runs[0].runner->scenario();
   const bool plots = s0.output.plots && !a.has("--no-plots");
   try {
+    if (plots) plot::findGnuplot();
+  } catch (const std::exception& e) {
+    return failBeforeRun(e);
+  }
+  try {
     fs::create_directories(out_dir);
-    for (const char* name : {"compare.csv", "compare.md", "compare_errors.png"}) fs::remove(fs::path(out_dir) / name);
+    for (const char* name : {"compare.csv", "compare.md", "compare_errors.png", "compare_errors.svg",
+                             "compare_errors.gp"}) {
+      fs::remove(fs::path(out_dir) / name);
+    }
     for (const auto& r : runs) {
       fs::create_directories(fs::path(out_dir) / r.method);
       clearOwnedOutputs((fs::path(out_dir) / r.method).string());
@@ -269,21 +277,18 @@ int compareCommand(const Args& raw) {
   // each method's metrics and plots, then the side-by-side files
   try {
     const std::vector<Eigen::Vector3d> path_W = scenario::pathPointsWorld(s0);
-    std::vector<render::ErrorSeries> series;
+    std::vector<std::pair<std::string, const plot::RunSeries*>> series;
     for (const auto& r : runs) {
       const std::string dir = (fs::path(out_dir) / r.method).string();
       if (r.ran) run::writeFileAtomically(dir + "/metrics.json", run::metricsToJson(r.metrics));
-      if (r.plots && r.plots->t_s.size() >= 2) {
-        render::writeErrorPlot(dir + "/errors.png", r.plots->t_s, r.plots->rcm_error_m,
-                               r.plots->path_error_m, r.plots->t_switch_s);
-        render::writePathPlot(dir + "/path.png", path_W, r.plots->p_WT, s0.trocar.position);
-        series.push_back({r.method, r.plots->t_s, r.plots->rcm_error_m, r.plots->path_error_m,
-                          r.plots->t_switch_s});
+      if (r.plots && writeRunFigures(dir, *r.plots, path_W, s0.trocar.position,
+                                     s0.mode == scenario::Mode::kDynamic)) {
+        series.emplace_back(r.method, &r.plots->series);
       }
     }
     run::writeFileAtomically(out_dir + "/compare.csv", compareCsv(runs));
     run::writeFileAtomically(out_dir + "/compare.md", compareMarkdown(scenario_path, runs));
-    if (!series.empty()) render::writeCompareErrorPlot(out_dir + "/compare_errors.png", series);
+    if (!series.empty()) plot::writeCompareFigure(out_dir, series);
   } catch (const std::exception& e) {
     printError(std::string("compare failed: ") + e.what());
     return run::toInt(run::ExitCode::kAborted);

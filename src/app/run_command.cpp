@@ -13,7 +13,7 @@
 #include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/video_observer.hpp"
-#include "rcmsim/render/plots.hpp"
+#include "rcmsim/plot/gnuplot.hpp"
 #include "rcmsim/render/scene_decor.hpp"
 #include "rcmsim/render/snapshot.hpp"
 #include "rcmsim/render/video_config.hpp"
@@ -100,6 +100,7 @@ int runCommand(const Args& raw) {
     out_dir = a.value("--out", "runs/" + s.name);
     checkOutputFolderUsable(out_dir);
     runner = std::make_unique<run::Runner>(s, a.value("--model-dir"));
+    if (plots) plot::findGnuplot();
     if (video) {
       checkVideoBudget(s, max_time ? std::min(*max_time, s.duration) : s.duration);
       const render::VideoConfig vc = videoConfigFor(s);
@@ -168,10 +169,8 @@ int runCommand(const Args& raw) {
       }
     }
     // a run stopped after a step or two has nothing to plot: its metrics are still written
-    if (collector && collector->t_s.size() >= 2) {
-      render::writeErrorPlot(out_dir + "/errors.png", collector->t_s, collector->rcm_error_m,
-                             collector->path_error_m, collector->t_switch_s);
-      render::writePathPlot(out_dir + "/path.png", path_W, collector->p_WT, s.trocar.position);
+    if (collector && writeRunFigures(out_dir, *collector, path_W, s.trocar.position,
+                                     s.mode == scenario::Mode::kDynamic)) {
     } else if (collector) {
       std::fprintf(stderr, "rcmsim: warning: %s: the run ended after one step: no plots\n",
                    out_dir.c_str());
@@ -224,7 +223,9 @@ int validateCommand(const Args& raw) {
                              : parsePositiveInt(a.value("--max-steps"), "--max-steps"));
     run::Runner runner(s, a.value("--model-dir"));
     runner.worldModel();
-    // what `run` would check before writing anything: the video settings and ffmpeg
+    // what `run` would check before writing anything: gnuplot for the figures, the video
+    // settings and ffmpeg
+    if (s.output.plots) plot::findGnuplot();
     if (s.output.video) {
       checkVideoBudget(s, s.duration);
       const render::VideoConfig vc = videoConfigFor(s);

@@ -54,8 +54,9 @@ void checkVideoBudget(const scenario::Scenario& s, double t_end) {
 
 void clearOwnedOutputs(const std::string& dir) {
   // only the files a run writes; anything else the user keeps there stays
-  for (const char* name : {"metrics.json", "timeseries.csv", "timeseries.csv.tmp", "errors.png",
-                           "path.png", "video.mp4"}) {
+  for (const char* name : {"metrics.json", "timeseries.csv", "timeseries.csv.tmp", "video.mp4",
+                           "errors.png", "errors.svg", "errors.gp", "path.png", "path.svg",
+                           "path.gp", "force.png", "force.svg", "force.gp", "report.html"}) {
     std::error_code ec;
     fs::remove(fs::path(dir) / name, ec);
     if (ec) throw std::runtime_error(dir + "/" + name + ": cannot remove the old output (" + ec.message() + ")");

@@ -15,7 +15,8 @@
 
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
-#include "rcmsim/render/heatmap.hpp"
+#include "rcmsim/plot/heatmap_figure.hpp"
+#include <filesystem>
 #include "rcmsim/run/exit_code.hpp"
 
 namespace rcmsim::app {
@@ -140,7 +141,7 @@ SweepTable readSweepCsv(const std::string& path) {
   return t;
 }
 
-render::HeatmapData sweepHeatmapData(const SweepTable& t, const std::string& metric,
+plot::HeatmapData sweepHeatmapData(const SweepTable& t, const std::string& metric,
                                      const std::string& x_key, const std::string& y_key,
                                      double scale) {
   if (x_key == y_key) throw std::runtime_error("x and y are the same column '" + x_key + "'");
@@ -154,7 +155,7 @@ render::HeatmapData sweepHeatmapData(const SweepTable& t, const std::string& met
   const AxisCells ax = axisCells(t, cx);
   const AxisCells ay = axisCells(t, cy);
 
-  render::HeatmapData d;
+  plot::HeatmapData d;
   d.x = ax.values;
   d.y = ay.values;
   d.x_text = ax.texts;
@@ -211,7 +212,7 @@ void writeSweepHeatmap(const std::string& csv_path, const std::string& metric,
     throw std::runtime_error(csv_path + ": " + e.what());
   }
   const MetricUnit u = metricUnit(metric);
-  render::HeatmapData d;
+  plot::HeatmapData d;
   try {
     d = sweepHeatmapData(t, metric, x, y, u.scale);
   } catch (const std::runtime_error& e) {
@@ -223,7 +224,7 @@ void writeSweepHeatmap(const std::string& csv_path, const std::string& metric,
   d.title = metric + (u.unit.empty() ? "" : " [" + u.unit + "]");
 
   // logarithmic colours when the values span two decades or more
-  render::HeatmapOptions opt;
+  plot::HeatmapOptions opt;
   // at least 2 px per cell plus the margins, within the renderer's 4096 px limit
   opt.width = options.width > 0
                   ? options.width
@@ -245,7 +246,11 @@ void writeSweepHeatmap(const std::string& csv_path, const std::string& metric,
   }
   opt.log_scale = log_scale == 1 || (log_scale < 0 && positive && drawn > 0 && hi >= 100.0 * lo);
   if (opt.log_scale) d.title += ", log colour scale";
-  render::writeHeatmap(png_path, d, opt);
+  // FILE.png: FILE.svg and the gnuplot script FILE.gp beside it
+  const std::filesystem::path out(png_path);
+  if (out.extension() != ".png") throw std::runtime_error(png_path + ": the heatmap's name must end in .png");
+  const std::string dir = out.has_parent_path() ? out.parent_path().string() : std::string(".");
+  plot::writeHeatmapFigure(dir, out.stem().string(), d, opt);
 }
 
 const std::vector<std::string>& defaultSweepHeatmapMetrics() {

@@ -1,5 +1,6 @@
 #include "rcmsim/render/live_figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -8,6 +9,7 @@ namespace rcmsim::render {
 namespace {
 constexpr float kRcmRgb[3] = {1.0f, 0.45f, 0.1f};   // orange
 constexpr float kPathRgb[3] = {0.2f, 0.75f, 1.0f};  // light blue
+constexpr double kFloor_um = 1e-3;                  // 1 nm
 }  // namespace
 
 LiveErrorFigure::LiveErrorFigure() : fig_(std::make_unique<mjvFigure>()) {
@@ -22,7 +24,8 @@ LiveErrorFigure::LiveErrorFigure() : fig_(std::make_unique<mjvFigure>()) {
   f.linewidth = 2.0f;
   f.figurergba[3] = 0.6f;  // translucent background over the scene
   f.panergba[3] = 0.6f;
-  std::strncpy(f.title, "errors [um]", sizeof(f.title) - 1);
+  // log10 of um: the approach's 1e5 um and the insertion's um both stay readable
+  std::strncpy(f.title, "log10(error / um)", sizeof(f.title) - 1);
   std::strncpy(f.xlabel, "t [s]", sizeof(f.xlabel) - 1);
   std::strncpy(f.xformat, "%.1f", sizeof(f.xformat) - 1);
   std::strncpy(f.yformat, "%.1f", sizeof(f.yformat) - 1);
@@ -42,11 +45,17 @@ LiveErrorFigure::LiveErrorFigure() : fig_(std::make_unique<mjvFigure>()) {
 
 LiveErrorFigure::~LiveErrorFigure() = default;
 
+float LiveErrorFigure::plotValue(double error_m) {
+  // log10(um), floored at 1 nm (-3) so that a zero (or the approach's undefined path error)
+  // stays on the axis
+  const double um = std::isfinite(error_m) ? std::abs(error_m) * 1e6 : 0.0;
+  return static_cast<float>(std::log10(std::max(um, kFloor_um)));
+}
+
 void LiveErrorFigure::push(double t_s, double rcm_error_m, double path_error_m) {
-  const auto to_um = [](double v) { return std::isfinite(v) ? static_cast<float>(v * 1e6) : 0.0f; };
   t_[head_] = t_s;
-  rcm_um_[head_] = to_um(rcm_error_m);
-  path_um_[head_] = to_um(path_error_m);
+  rcm_um_[head_] = plotValue(rcm_error_m);
+  path_um_[head_] = plotValue(path_error_m);
   head_ = (head_ + 1) % kCapacity;
   if (count_ < kCapacity) ++count_;
 }

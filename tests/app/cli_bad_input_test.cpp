@@ -102,11 +102,27 @@ TEST(CliBadInput, MissingFfmpegIsRejectedBeforeTheRun) {
   ScratchDir tmp("bad_ffmpeg");
   const std::string out = tmp / "out";
   const CommandResult r = runShell(std::string("PATH=/nonexistent '") + RCMSIM_BINARY + "' run '" + kScenarios +
-                                       "paper_replication.yaml' --video --out '" + out + "'",
+                                       "paper_replication.yaml' --video --no-plots --out '" + out + "'",
                                    tmp);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("ffmpeg"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliBadInput, MissingGnuplotIsRejectedBeforeTheRunUnlessPlotsAreOff) {
+  ScratchDir tmp("bad_gnuplot");
+  const std::string out = tmp / "out";
+  const std::string run = std::string("PATH=/nonexistent '") + RCMSIM_BINARY + "' run '" + kScenarios +
+                          "paper_replication.yaml' --quiet --out '" + out + "'";
+  CommandResult r = runShell(run, tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("output.plots: gnuplot not found in PATH (install the Debian package gnuplot-nox"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  r = runShell(run + " --no-plots", tmp);
+  EXPECT_EQ(r.status, 0) << r.err;
 }
 
 TEST(CliBadInput, MalformedUrdfOrMjcfGivesOneLineNamingTheFile) {

@@ -109,7 +109,9 @@ TEST(CliRun, VideoDoesNotChangeTheSimulation) {
   }
   const double n = 640.0 * 240.0, variance = sum2 / n - (sum / n) * (sum / n);
   EXPECT_GT(variance, 200.0);
-  EXPECT_GT(grey, 640 * 240 / 60) << "arm grey pixels";
+  // the arm: 2513 grey pixels measured with the log-axis live plot, whose translucent panel
+  // covers part of it (the frame is a video frame, so its exact count varies with the encoder)
+  EXPECT_GT(grey, 640 * 240 / 75) << "arm grey pixels";
   EXPECT_GT(magenta, 50) << "tool-tip trace pixels";
   EXPECT_GT(green, 10) << "reference path pixels";
 }
@@ -243,10 +245,17 @@ TEST(CliRun, ValidateChecksTheVideoSettingsARunWouldNeed) {
   ScratchDir tmp("validate_video");
   // without ffmpeg on PATH, a scenario asking for a video does not validate
   const CommandResult r = runShell("PATH=/nonexistent '" + std::string(RCMSIM_BINARY) + "' validate '" +
-                                       kScenarios + "default.yaml' --param output.video=true",
+                                       kScenarios + "default.yaml' --param output.video=true "
+                                       "--param output.plots=false",
                                    tmp);
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("ffmpeg not found"), std::string::npos) << r.err;
+  // and one with plots (the default) needs gnuplot
+  const CommandResult g = runShell("PATH=/nonexistent '" + std::string(RCMSIM_BINARY) + "' validate '" +
+                                       kScenarios + "default.yaml'",
+                                   tmp);
+  EXPECT_EQ(g.status, 2) << g.out << g.err;
+  EXPECT_NE(g.err.find("gnuplot not found"), std::string::npos) << g.err;
   EXPECT_EQ(rcmsim("validate '" + kScenarios + "default.yaml' --param output.video=true", tmp).status, 0);
 }
 

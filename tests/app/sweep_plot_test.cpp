@@ -53,7 +53,7 @@ TEST(SweepPlot, ReadsCommentHeaderAndQuotedFields) {
 TEST(SweepPlot, CellsAreSortedFailedPointsAreNanAndExpectFailuresAreDrawn) {
   ScratchDir tmp("sweep_plot_cells");
   const SweepTable t = readSweepCsv(writeCsv(tmp, kCsv));
-  const render::HeatmapData d =
+  const plot::HeatmapData d =
       sweepHeatmapData(t, "path_error_std_m", "control.beta", "control.v_tissue", 1e6);
   EXPECT_EQ(d.x, (std::vector<double>{-20.0, -1.0}));  // sorted, not in grid order
   EXPECT_EQ(d.y, (std::vector<double>{0.001, 0.01, 0.1}));
@@ -69,7 +69,7 @@ TEST(SweepPlot, CellsAreSortedFailedPointsAreNanAndExpectFailuresAreDrawn) {
   EXPECT_EQ(d.x_label, "control.beta");
 
   // swapped axes transpose the grid
-  const render::HeatmapData s =
+  const plot::HeatmapData s =
       sweepHeatmapData(t, "path_error_std_m", "control.v_tissue", "control.beta", 1e6);
   EXPECT_EQ(s.x, d.y);
   EXPECT_NEAR(s.values[1 * 3 + 2], 40.0, 1e-9);  // beta -1, v_tissue 0.1
@@ -81,7 +81,7 @@ TEST(SweepPlot, NonNumericAxisKeepsItsOrderAndTexts) {
       writeCsv(tmp,
                "point,kinematic.integration,control.beta,status,m_m\n0,pose,-1,0,1\n1,pose,-2,0,2\n"
                "2,joint,-1,0,3\n3,joint,-2,0,4\n"));
-  const render::HeatmapData d = sweepHeatmapData(t, "m_m", "kinematic.integration", "control.beta");
+  const plot::HeatmapData d = sweepHeatmapData(t, "m_m", "kinematic.integration", "control.beta");
   EXPECT_EQ(d.x_text, (std::vector<std::string>{"pose", "joint"}));
   EXPECT_EQ(d.y, (std::vector<double>{-2.0, -1.0}));
   EXPECT_EQ(d.values, (std::vector<double>{2, 4, 1, 3}));
@@ -93,10 +93,10 @@ TEST(SweepPlot, RunsThatNeverInsertedHaveNoInsertionStatistics) {
       writeCsv(tmp,
                "point,a,b,status,approach_duration_s,path_progress,rcm_error_max_m,sim_time_s\n"
                "0,1,1,4,0,0,0,60\n1,1,2,0,21.5,1,2e-06,30\n"));
-  const render::HeatmapData rcm = sweepHeatmapData(t, "rcm_error_max_m", "a", "b", 1e6);
+  const plot::HeatmapData rcm = sweepHeatmapData(t, "rcm_error_max_m", "a", "b", 1e6);
   EXPECT_TRUE(std::isnan(rcm.values[0]));
   EXPECT_NEAR(rcm.values[1], 2.0, 1e-12);
-  const render::HeatmapData time = sweepHeatmapData(t, "sim_time_s", "a", "b");
+  const plot::HeatmapData time = sweepHeatmapData(t, "sim_time_s", "a", "b");
   EXPECT_EQ(time.values, (std::vector<double>{60.0, 30.0}));  // not an insertion statistic
 }
 
@@ -160,7 +160,7 @@ TEST(SweepPlot, TwoAxisSweepWritesBothHeatmapsAndShardsDoNot) {
   ASSERT_EQ(r.status, 4) << r.err;
   // 30 s: past the 24 s approach, so every cell has a value (no grey heatmap)
   const SweepTable t = readSweepCsv(tmp / "all/sweep.csv");
-  const render::HeatmapData h = sweepHeatmapData(t, "path_error_std_m", "control.beta", "control.v_tissue", 1e6);
+  const plot::HeatmapData h = sweepHeatmapData(t, "path_error_std_m", "control.beta", "control.v_tissue", 1e6);
   int finite = 0;
   for (double v : h.values) finite += std::isfinite(v) ? 1 : 0;
   EXPECT_EQ(finite, 4);

@@ -2,7 +2,7 @@
 find_path(RCMSIM_TEST_LODEPNG_INCLUDE lodepng.h REQUIRED)
 find_library(RCMSIM_TEST_LODEPNG_LIB lodepng REQUIRED)
 set(_render_tests camera_spec scene_decor scene_renderer video_config video_encoder video_recorder
-    plots snapshot heatmap)
+    snapshot)
 foreach(t IN LISTS _render_tests)
   rcmsim_test(render_${t}_test ${t}_test.cpp LIBS rcmsim::render ${RCMSIM_TEST_LODEPNG_LIB})
   target_include_directories(render_${t}_test PRIVATE ${RCMSIM_TEST_LODEPNG_INCLUDE})

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <cstdlib>
 #include <vector>
@@ -78,6 +80,19 @@ TEST_F(SceneRendererTest, FrameShowsBodiesPathAndMarkerAtSizeAboveModelOffscreen
   EXPECT_GT(countYellow(img), 3) << "yellow incision marker not visible";
   // decor: one line per path segment plus the marker on top of the model geoms
   EXPECT_GE(renderer.lastGeomCount(), m_->ngeom + 199 + 1);
+}
+
+TEST(LiveErrorFigure, PlotsLog10MicrometresSoThatInsertionErrorsStayReadable) {
+  EXPECT_FLOAT_EQ(LiveErrorFigure::plotValue(1e-6), 0.0f);     // 1 um
+  EXPECT_FLOAT_EQ(LiveErrorFigure::plotValue(1e-3), 3.0f);     // 1 mm
+  EXPECT_FLOAT_EQ(LiveErrorFigure::plotValue(0.15), static_cast<float>(std::log10(1.5e5)));
+  EXPECT_FLOAT_EQ(LiveErrorFigure::plotValue(0.0), -3.0f);     // floored at 1 nm
+  EXPECT_FLOAT_EQ(LiveErrorFigure::plotValue(std::nan("")), -3.0f);
+  // the approach's 150 mm and the insertion's 4 um are 4.6 decades apart, not 37500x
+  LiveErrorFigure f;
+  f.push(0.0, 0.15, 0.0);
+  f.push(10.0, 4e-6, 2e-6);
+  EXPECT_NEAR(f.newestRcmValue(), std::log10(4.0), 1e-6);
 }
 
 TEST_F(SceneRendererTest, FrameWithoutDecorHasNoPathColour) {

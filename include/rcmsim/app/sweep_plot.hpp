@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "rcmsim/app/commands.hpp"
-#include "rcmsim/render/heatmap.hpp"
+#include "rcmsim/plot/heatmap_figure.hpp"
 
 namespace rcmsim::app {
 
@@ -33,7 +33,7 @@ SweepTable readSweepCsv(const std::string& path);
 /// are multiplied by `scale` (e.g. 1e6 for m -> um). Throws std::runtime_error when a column
 /// is absent, a metric value is not a number, or two rows fall on the same cell (the sweep has
 /// more axes than x and y).
-render::HeatmapData sweepHeatmapData(const SweepTable& table, const std::string& metric,
+plot::HeatmapData sweepHeatmapData(const SweepTable& table, const std::string& metric,
                                      const std::string& x_key, const std::string& y_key,
                                      double scale = 1.0);
 
@@ -56,7 +56,7 @@ struct SweepPlotOptions {
 };
 
 /// Writes the heatmap of `metric` from a sweep CSV to png_path (a sweep with other than 2 axes
-/// needs both x_key and y_key). Throws std::runtime_error or render::RenderError with a
+/// needs both x_key and y_key). Throws std::runtime_error or plot::PlotError with a
 /// one-line message naming the file.
 void writeSweepHeatmap(const std::string& csv_path, const std::string& metric,
                        const std::string& png_path, const SweepPlotOptions& options = {});

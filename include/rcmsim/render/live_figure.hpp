@@ -7,8 +7,9 @@
 
 namespace rcmsim::render {
 
-/// A rolling plot of the last kCapacity samples of RCM and path error (µm over s), drawn with
-/// mjr_figure. The mjvFigure (about 800 kB) is allocated once; push() and draw() never allocate.
+/// A rolling plot of the last kCapacity samples of RCM and path error (log10 of µm over s, floored
+/// at 1 nm = -3, so that the insertion's micrometres stay readable after the approach's
+/// centimetres), drawn with mjr_figure. The mjvFigure (about 800 kB) is allocated once; push() and draw() never allocate.
 class LiveErrorFigure {
  public:
   static constexpr int kCapacity = 300;  ///< samples kept (10 s at 30 frames/s)
@@ -19,10 +20,15 @@ class LiveErrorFigure {
   LiveErrorFigure(const LiveErrorFigure&) = delete;
   LiveErrorFigure& operator=(const LiveErrorFigure&) = delete;
 
+  /// The plotted value of an error (m): log10 of it in um, floored at -3 (1 nm; also for 0 and
+  /// a non-finite error).
+  static float plotValue(double error_m);
   /// Adds one sample: time (s), RCM error (m) and path error (m).
   void push(double t_s, double rcm_error_m, double path_error_m);
   /// Number of samples currently held.
   int size() const { return count_; }
+  /// The plotted RCM value of the newest sample (plotValue of its error); 0 when empty.
+  float newestRcmValue() const { return count_ ? rcm_um_[(head_ + kCapacity - 1) % kCapacity] : 0.0f; }
   /// Draws the figure into viewport of the current framebuffer of con.
   void draw(const mjrRect& viewport, const mjrContext* con);
 

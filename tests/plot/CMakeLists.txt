@@ -1,0 +1,5 @@
+# tests for rcmsim_plot: figures drawn by the gnuplot executable (gnuplot-nox)
+find_path(RCMSIM_TEST_LODEPNG_INCLUDE_PLOT lodepng.h REQUIRED)
+find_library(RCMSIM_TEST_LODEPNG_LIB_PLOT lodepng REQUIRED)
+rcmsim_test(plot_figures_test figures_test.cpp LIBS rcmsim::plot ${RCMSIM_TEST_LODEPNG_LIB_PLOT})
+target_include_directories(plot_figures_test PRIVATE ${RCMSIM_TEST_LODEPNG_INCLUDE_PLOT})
