@@ -3,14 +3,20 @@
 # Idempotent: when every package is already installed it only checks and exits (well under 1 s).
 # Needs root (or sudo) only when something is missing.
 # --fuzz adds clang and its runtime (libFuzzer), for a -DRCMSIM_FUZZ=ON build (docs/hardening.md).
+# --tests adds what only the test suite uses: Debian's chromium, which renders report.html
+#   headless in report_page_test (the test is skipped, saying so, without it).
 set -eu
 
 PACKAGES="build-essential cmake pkg-config git
 libmujoco-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libosmesa6-dev liblodepng-dev
 libgtest-dev googletest libbenchmark-dev ffmpeg python3 gnuplot-nox fonts-dejavu-core"
-if [ "${1:-}" = "--fuzz" ]; then
-  PACKAGES="$PACKAGES clang libclang-rt-14-dev"
-fi
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) PACKAGES="$PACKAGES clang libclang-rt-14-dev" ;;
+    --tests) PACKAGES="$PACKAGES chromium" ;;
+    *) echo "install-deps: unknown option $arg (expected --fuzz or --tests)" >&2; exit 1 ;;
+  esac
+done
 
 missing=""
 for p in $PACKAGES; do

@@ -15,7 +15,9 @@
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
 #include "rcmsim/app/csv_record.hpp"
+#include "rcmsim/app/html_report.hpp"
 #include "rcmsim/app/interrupt.hpp"
+#include "rcmsim/scenario/scenario_yaml.hpp"
 #include "rcmsim/app/plot_collector.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/sweep_grid.hpp"
@@ -285,6 +287,8 @@ int compareCommand(const Args& raw) {
                                      s0.mode == scenario::Mode::kDynamic)) {
         series.emplace_back(r.method, &r.plots->series);
       }
+      run::writeFileAtomically(dir + "/scenario.yaml", scenario::toYaml(r.runner->scenario()));
+      if (r.ran) writeRunReport(dir, r.runner->scenario(), r.metrics);
     }
     run::writeFileAtomically(out_dir + "/compare.csv", compareCsv(runs));
     run::writeFileAtomically(out_dir + "/compare.md", compareMarkdown(scenario_path, runs));

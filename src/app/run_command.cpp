@@ -10,7 +10,9 @@
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
 #include "rcmsim/app/plot_collector.hpp"
+#include "rcmsim/app/html_report.hpp"
 #include "rcmsim/app/interrupt.hpp"
+#include "rcmsim/scenario/scenario_yaml.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/video_observer.hpp"
 #include "rcmsim/plot/gnuplot.hpp"
@@ -176,6 +178,8 @@ int runCommand(const Args& raw) {
                    out_dir.c_str());
     }
     run::writeFileAtomically(out_dir + "/metrics.json", run::metricsToJson(m));
+    run::writeFileAtomically(out_dir + "/scenario.yaml", scenario::toYaml(s));
+    writeRunReport(out_dir, s, m);
   } catch (const std::exception& e) {
     if (recorder) {
       try {

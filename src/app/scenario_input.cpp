@@ -56,7 +56,8 @@ void clearOwnedOutputs(const std::string& dir) {
   // only the files a run writes; anything else the user keeps there stays
   for (const char* name : {"metrics.json", "timeseries.csv", "timeseries.csv.tmp", "video.mp4",
                            "errors.png", "errors.svg", "errors.gp", "path.png", "path.svg",
-                           "path.gp", "force.png", "force.svg", "force.gp", "report.html"}) {
+                           "path.gp", "force.png", "force.svg", "force.gp", "report.html",
+                           "scenario.yaml"}) {
     std::error_code ec;
     fs::remove(fs::path(dir) / name, ec);
     if (ec) throw std::runtime_error(dir + "/" + name + ": cannot remove the old output (" + ec.message() + ")");

@@ -6,6 +6,7 @@
 
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/html_report.hpp"
 #include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/sweep_grid.hpp"
@@ -83,6 +84,14 @@ int sweepCommand(const Args& raw) {
         } catch (const std::exception& e) {
           std::fprintf(stderr, "rcmsim: warning: %s not written: %s\n", png.c_str(), e.what());
         }
+      }
+    }
+    // the folder's page: the grid with its statuses and the heatmaps (a shard's CSV is partial)
+    if (opt.shard_count == 1) {
+      try {
+        writeSweepReport(opt.out_dir, std::filesystem::path(s.csv_path).filename().string());
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "rcmsim: warning: %s/report.html not written: %s\n", opt.out_dir.c_str(), e.what());
       }
     }
     // every point must pass: a sweep with a failed point exits 4 and names the first

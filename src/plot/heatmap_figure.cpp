@@ -88,7 +88,7 @@ void writeHeatmapFigure(const std::string& dir, const std::string& stem, const H
        "fillstyle solid noborder\n"
     << "  set style textbox opaque noborder\n";
   const bool labels = o.cell_values && nx <= 12 && ny <= 12;
-  p << "  plot $grid using 1:2:3 with image notitle";
+  p << "  plot $grid using 1:2:3 with image pixels notitle";
   if (labels) {
     p << ", \\\n       $grid using 1:2:(sprintf(\"%.3g\", $3)) with labels boxed notitle";
     if (finite < d.values.size()) p << ", \\\n       $failed using 1:2:(\"failed\") with labels boxed notitle";

@@ -303,6 +303,14 @@ const char* toString(IncisionEstimate v) {
   return v == IncisionEstimate::kNominal ? "nominal" : "measured";
 }
 const char* toString(LimitsMode v) { return v == LimitsMode::kEnforce ? "enforce" : "report"; }
+const char* toString(ControlMethodKind v) {
+  switch (v) {
+    case ControlMethodKind::kTaskPriority: return "task_priority";
+    case ControlMethodKind::kAugmentedJacobian: return "augmented_jacobian";
+    case ControlMethodKind::kWeighted: return "weighted";
+  }
+  return "?";
+}
 const char* toString(PathFrame v) { return v == PathFrame::kTrocar ? "trocar" : "world"; }
 const char* toString(PathType v) {
   switch (v) {

@@ -116,6 +116,20 @@ TEST(CliRun, VideoDoesNotChangeTheSimulation) {
   EXPECT_GT(green, 10) << "reference path pixels";
 }
 
+TEST(CliRun, PlotsWithoutVideoLoadNoOSMesa) {
+  ScratchDir tmp("run_no_osmesa");
+  // the dynamic loader names every library it loads; the figures come from gnuplot, not OpenGL
+  const std::string cmd = std::string("LD_DEBUG=libs '") + RCMSIM_BINARY + "' run '" + kScenarios +
+                          "default.yaml' --quiet --out '" + (tmp / "run") + "'";
+  CommandResult r = runShell(cmd + " --max-time 11", tmp);
+  EXPECT_TRUE(r.status == 0 || r.status == 4) << r.err.substr(0, 500);
+  EXPECT_TRUE(std::filesystem::is_regular_file(tmp / "run/errors.png"));
+  EXPECT_EQ(r.err.find("OSMesa"), std::string::npos);
+  // negative control: with a video the same probe sees OSMesa being loaded
+  r = runShell(cmd + " --video --max-time 0.5", tmp);
+  EXPECT_NE(r.err.find("OSMesa"), std::string::npos);
+}
+
 TEST(CliRun, ExpectFailureExitsFour) {
   ScratchDir tmp("run_expect");
   const CommandResult r = rcmsim("run '" + kScenarios + "paper_replication.yaml' --quiet --no-plots --param expect.rcm_error_max=1e-15 --out '" + (tmp / "o") + "'", tmp);

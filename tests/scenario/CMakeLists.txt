@@ -6,3 +6,4 @@ rcmsim_test(scenario_param_override_test param_override_test.cpp LIBS rcmsim::sc
 rcmsim_test(scenario_path_points_test path_points_test.cpp LIBS rcmsim::scenario)
 rcmsim_test(scenario_path_csv_test path_csv_test.cpp LIBS rcmsim::scenario)
 rcmsim_test(scenario_arm_check_test arm_check_test.cpp LIBS rcmsim::scenario rcmsim::description)
+rcmsim_test(scenario_yaml_test scenario_yaml_test.cpp LIBS rcmsim::scenario)

@@ -242,6 +242,7 @@ const char* toString(NullspaceMethod v);
 const char* toString(PhysicsIntegrator v);
 const char* toString(IncisionEstimate v);
 const char* toString(LimitsMode v);
+const char* toString(ControlMethodKind v);
 const char* toString(PathFrame v);
 const char* toString(PathType v);
 const char* toString(CameraView v);

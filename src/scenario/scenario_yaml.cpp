@@ -1,0 +1,149 @@
+#include "rcmsim/scenario/scenario_yaml.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <sstream>
+
+namespace rcmsim::scenario {
+namespace {
+
+std::string num(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  // YAML reads "1e-05" fine, and "1" as an int, which the loader accepts for doubles
+  return s;
+}
+
+std::string vec(const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
+
+std::string joints(const control::JointVector& q) {
+  std::string s = "[";
+  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + num(q[i]);
+  return s + "]";
+}
+
+const char* boolean(bool b) { return b ? "true" : "false"; }
+
+std::string quotedYaml(const std::string& text) {
+  std::string r = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') r += '\\';
+    r += c;
+  }
+  return r + "\"";
+}
+
+}  // namespace
+
+std::string toYaml(const Scenario& s) {
+  std::ostringstream y;
+  y << "# the scenario as rcmsim ran it: every key, defaults included (SI units; docs/scenario-format.md)\n"
+    << "# from: " << s.source << "\n";
+  for (const auto& o : s.overrides) y << "# --param " << o.key << "=" << o.value << "\n";
+  y << "name: " << s.name << "\n"
+    << "mode: " << toString(s.mode) << "\n"
+    << "kinematic:\n  integration: " << toString(s.kinematic.integration) << "\n"
+    << "duration: " << num(s.duration) << "  # s\n"
+    << "seed: " << s.seed << "\n";
+  const ControlConfig& c = s.control;
+  y << "control:\n"
+    << "  period: " << num(c.period) << "  # s\n"
+    << "  lambda: " << num(c.lambda) << "  # 1/s\n"
+    << "  approach_gain: " << num(c.approach_gain) << "  # 1/s\n"
+    << "  entry_alignment_gain: " << num(c.entry_alignment_gain) << "  # 1/s\n"
+    << "  beta: " << num(c.beta) << "  # 1/s\n"
+    << "  v_tissue: " << num(c.v_tissue) << "  # m/s\n"
+    << "  approach_tolerance: " << num(c.approach_tolerance) << "  # m\n"
+    << "  nullspace: " << toString(c.nullspace) << "\n"
+    << "  damping: " << num(c.damping) << "  # m\n"
+    << "  joint_limit_gain: " << num(c.joint_limit_gain) << "  # 1/s\n"
+    << "  limits: " << toString(c.limits) << "\n"
+    << "  max_tip_speed: " << num(c.max_tip_speed) << "  # m/s\n"
+    << "  max_tool_angular_speed: " << num(c.max_tool_angular_speed) << "  # rad/s\n"
+    << "  corner_tolerance: " << num(c.corner_tolerance) << "  # m\n"
+    << "  incision_estimate: " << toString(c.incision_estimate) << "\n"
+    << "  method: " << toString(c.method) << "\n"
+    << "  augmented:\n"
+    << "    k_task: " << num(c.augmentedKTask()) << "  # 1/s\n"
+    << "    k_rcm: " << num(c.augmentedKRcm()) << "  # 1/s\n"
+    << "    damping: " << num(c.augmented_damping) << "  # m\n"
+    << "  weighted:\n"
+    << "    w_rcm: " << num(c.weighted_w_rcm) << "\n"
+    << "    w_path: " << num(c.weighted_w_path) << "\n"
+    << "    damping: " << num(c.weighted_damping) << "  # m\n";
+  y << "physics:\n  timestep: " << num(s.physics.timestep) << "  # s\n"
+    << "  integrator: " << toString(s.physics.integrator) << "\n";
+  y << "robot:\n  initial_q: " << joints(s.robot.initial_q) << "  # rad\n"
+    << "  limits:\n    acceleration: " << joints(s.robot.acceleration_limits) << "  # rad/s^2\n"
+    << "    jerk: " << joints(s.robot.jerk_limits) << "  # rad/s^3\n"
+    << "  joint_friction: " << joints(s.robot.joint_friction) << "  # N m\n";
+  y << "tool:\n  length: " << num(s.tool.length) << "  # m\n  radius: " << num(s.tool.radius) << "  # m\n";
+  const TrocarConfig& t = s.trocar;
+  y << "trocar:\n  position: " << vec(t.position) << "  # m, world\n"
+    << "  normal: " << vec(t.normal) << "\n"
+    << "  stiffness: " << num(t.stiffness) << "  # N/m\n"
+    << "  damping: " << num(t.damping) << "  # N s/m\n"
+    << "  clearance: " << num(t.clearance) << "  # m\n"
+    << "  normal_stiffness: " << num(t.normalStiffness()) << "  # N/m\n"
+    << "  normal_damping: " << num(t.normalDamping()) << "  # N s/m\n";
+  y << "watchdog:\n  rcm_error_limit: " << num(s.watchdog.rcm_error_limit) << "  # m\n"
+    << "  trocar_force_limit: " << num(s.watchdog.trocar_force_limit) << "  # N\n";
+  const OutputConfig& o = s.output;
+  y << "output:\n  video: " << boolean(o.video) << "\n  plots: " << boolean(o.plots) << "\n"
+    << "  width: " << o.width << "  # px\n  height: " << o.height << "  # px\n  fps: " << o.fps << "\n"
+    << "  camera: " << toString(o.camera) << "\n"
+    << "  free_camera:\n    lookat: " << vec(o.free_camera.lookat) << "  # m\n"
+    << "    distance: " << num(o.free_camera.distance) << "  # m\n"
+    << "    azimuth: " << num(o.free_camera.azimuth) << "  # deg\n"
+    << "    elevation: " << num(o.free_camera.elevation) << "  # deg\n"
+    << "  side_by_side: " << boolean(o.side_by_side) << "\n  log_every: " << o.log_every << "\n";
+  const SensingConfig& n = s.sensing;
+  y << "sensing:\n  trocar_delay: " << num(n.trocar_delay) << "  # s\n"
+    << "  trocar_noise_std: " << num(n.trocar_noise_std) << "  # m\n"
+    << "  trocar_filter: " << num(n.trocar_filter) << "  # s\n"
+    << "  joint_noise_std: " << num(n.joint_noise_std) << "  # rad\n"
+    << "  joint_filter_cutoff: " << num(n.joint_filter_cutoff) << "  # Hz\n"
+    << "  command_delay: " << n.command_delay << "\n";
+  const DisturbanceConfig& d = s.disturbance;
+  y << "disturbance:\n  trocar_motion:\n    amplitude: " << vec(d.trocar_motion.amplitude) << "  # m\n"
+    << "    frequency: " << num(d.trocar_motion.frequency) << "  # Hz\n"
+    << "    phase: " << num(d.trocar_motion.phase) << "  # rad\n"
+    << "  registration_error: " << vec(d.registration_error) << "  # m\n";
+  const PathConfig& p = s.path;
+  y << "path:\n  frame: " << toString(p.frame) << "\n  type: " << toString(p.type) << "\n"
+    << "  corner_radius: " << num(p.corner_radius) << "  # m\n";
+  if (p.type == PathType::kPolyline) {
+    y << "  points:  # m\n";
+    for (const auto& pt : p.points) y << "    - " << vec(pt) << "\n";
+  } else if (p.type == PathType::kCsv) {
+    const std::string file = p.file_resolved.empty() ? p.file : p.file_resolved;
+    std::error_code ec;
+    const std::string abs = std::filesystem::absolute(file, ec).string();
+    y << "  file: " << quotedYaml(ec ? file : abs) << "\n";
+  } else {
+    y << "  entry_depth: " << num(p.helix.entry_depth) << "  # m\n  radius: " << num(p.helix.radius) << "  # m\n";
+    if (p.type == PathType::kHelix) y << "  pitch: " << num(p.helix.pitch) << "  # m per turn\n";
+    y << "  turns: " << num(p.helix.turns) << "\n  points_per_turn: " << p.helix.points_per_turn << "\n";
+  }
+  const ExpectConfig& e = s.expect;
+  std::ostringstream ex;
+  auto opt = [&](const char* key, const std::optional<double>& v, const char* unit) {
+    if (v) ex << "  " << key << ": " << num(*v) << (unit[0] ? std::string("  # ") + unit : "") << "\n";
+  };
+  opt("rcm_error_max", e.rcm_error_max, "m");
+  opt("rcm_error_rms", e.rcm_error_rms, "m");
+  opt("path_error_rms", e.path_error_rms, "m");
+  opt("path_error_std", e.path_error_std, "m");
+  opt("path_error_max", e.path_error_max, "m");
+  opt("trocar_force_max", e.trocar_force_max, "N");
+  opt("rcm_error_trocar_max", e.rcm_error_trocar_max, "m");
+  opt("path_progress_min", e.path_progress_min, "");
+  if (e.admissible) ex << "  admissible: " << boolean(*e.admissible) << "\n";
+  opt("rcm_drift_slope_max", e.rcm_drift_slope_max, "m/s");
+  opt("rcm_drift_ratio_max", e.rcm_drift_ratio_max, "");
+  if (!ex.str().empty()) y << "expect:\n" << ex.str();
+  return y.str();
+}
+
+}  // namespace rcmsim::scenario
