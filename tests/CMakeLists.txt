@@ -5,6 +5,7 @@ add_subdirectory(scenario)
 add_subdirectory(run)
 add_subdirectory(render)
 add_subdirectory(plot)
+add_subdirectory(cluster)
 add_subdirectory(app)
 add_subdirectory(install)
 

@@ -4,7 +4,8 @@
 # Needs root (or sudo) only when something is missing.
 # --fuzz adds clang and its runtime (libFuzzer), for a -DRCMSIM_FUZZ=ON build (docs/hardening.md).
 # --tests adds what only the test suite uses: Debian's chromium, which renders report.html
-#   headless in report_page_test (the test is skipped, saying so, without it).
+#   headless in report_page_test; slurm-wlm, munge and parallel, for the cluster tests that run
+#   docs/sweeps.md's recipes (each test is skipped, saying so, without its packages).
 set -eu
 
 PACKAGES="build-essential cmake pkg-config git
@@ -13,7 +14,7 @@ libgtest-dev googletest libbenchmark-dev ffmpeg python3 gnuplot-nox fonts-dejavu
 for arg in "$@"; do
   case "$arg" in
     --fuzz) PACKAGES="$PACKAGES clang libclang-rt-14-dev" ;;
-    --tests) PACKAGES="$PACKAGES chromium" ;;
+    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel" ;;
     *) echo "install-deps: unknown option $arg (expected --fuzz or --tests)" >&2; exit 1 ;;
   esac
 done
