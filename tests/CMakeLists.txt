@@ -9,6 +9,16 @@ add_subdirectory(cluster)
 add_subdirectory(app)
 add_subdirectory(install)
 
+# the benchmark tables in docs/*.md (tools/bench_figures.py --write regenerates them; timings
+# are not compared, only that every row still names a benchmark of rcmsim_bench)
+if(RCMSIM_BUILD_BENCH)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME bench_figures_spec
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/bench_figures.py
+                   --bench $<TARGET_FILE:rcmsim_bench>)
+  set_tests_properties(bench_figures_spec PROPERTIES LABELS "docs" TIMEOUT 60)
+endif()
+
 # the measured figures quoted in docs/*.md tables and in the scenarios' expect comments are
 # rerun and compared (2 %): tools/doc_figures.py --write regenerates them
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
