@@ -83,13 +83,15 @@ namespace {
 // runs gnuplot SCRIPT in dir with stderr into err_path; returns its exit status (-1: not run)
 int runGnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script,
                const std::string& err_path) {
+  // the file actions run in order: open the log (its path may be relative to our own folder)
+  // before changing into the figure's folder
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   std::vector<char*> argv = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(script.c_str()),
                              nullptr};
   pid_t pid = 0;

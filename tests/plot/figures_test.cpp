@@ -94,6 +94,22 @@ TEST_F(Figures, ErrorFigureDrawsBothPanelsAsPngSvgAndARerunnableScript) {
   EXPECT_FALSE(fs::exists(dir_ / "errors.gp.log"));
 }
 
+TEST_F(Figures, AFolderGivenRelativeToTheWorkingDirectoryWorks) {
+  // rcmsim run's default --out is runs/<name>: a relative folder
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir_);
+  fs::create_directories("runs/default");
+  try {
+    writeErrorFigure("runs/default", run());
+  } catch (const PlotError& e) {
+    fs::current_path(cwd);
+    FAIL() << e.what();
+  }
+  fs::current_path(cwd);
+  EXPECT_EQ(load(dir_ / "runs/default/errors.png").width, 1200u);
+  EXPECT_FALSE(fs::exists(dir_ / "runs/default/errors.gp.log"));
+}
+
 TEST_F(Figures, ErrorFigureValuesAreMicrometresOnALogAxis) {
   RunSeries r = run();
   writeErrorFigure(dir_.string(), r);
