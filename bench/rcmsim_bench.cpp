@@ -119,7 +119,7 @@ sim::Integrator simIntegrator(scenario::PhysicsIntegrator i) {
 // records the joint commands of a run, to replay its physics alone
 class CommandRecorder : public run::StepObserver {
  public:
-  void onStep(const run::StepSample& sample) override { cmds.push_back(sample.control->qd_cmd); }
+  void onStep(const run::StepSample& sample) override { cmds.push_back(sample.belief.control->qd_cmd); }
   std::vector<control::JointVector> cmds;
 };
 

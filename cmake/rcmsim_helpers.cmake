@@ -17,10 +17,22 @@ function(rcmsim_library)
 endfunction()
 
 # rcmsim_test(<name> <source> LIBS ...): one GoogleTest executable, discovered by ctest.
+# LABELS (optional): ctest labels of every test in it (e.g. "scenario", left out of the
+# sanitizer tree).
 function(rcmsim_test name source)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  set(labels "")
+  if(ARG_LABELS)
+    if(RCMSIM_SANITIZE)
+      set(labels LABELS "${ARG_LABELS}")
+    else()
+      set(labels PROPERTIES LABELS "${ARG_LABELS}")
+    endif()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main rcmsim_warnings)
+  # shared test helpers: #include "support/..."
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     RCMSIM_MODEL_DIR="${RCMSIM_SOURCE_MODEL_DIR}"
     RCMSIM_SCENARIO_DIR="${RCMSIM_SOURCE_SCENARIO_DIR}"
@@ -29,8 +41,9 @@ function(rcmsim_test name source)
     # third-party leaks at exit (tests/sanitizers/lsan.supp); the processes a test starts
     # (the rcmsim binary) inherit it
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1")
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1"
+      ${labels})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${labels})
   endif()
 endfunction()

@@ -16,16 +16,17 @@ PlotCollector::PlotCollector(long long expected_steps, long long max_samples) {
 }
 
 void PlotCollector::onStep(const run::StepSample& s) {
-  const bool insertion = s.control->phase != control::Phase::Approach;
+  if (s.stopping) return;  // the figures end at the abort
+  const bool insertion = s.phase() != control::Phase::Approach;
   if (insertion && series.t_switch_s < 0.0) series.t_switch_s = s.t_s;
   if (k_++ % stride_ != 0) return;
   series.t_s.push_back(s.t_s);
-  series.rcm_error_m.push_back(s.control->rcm_error_m);
+  series.rcm_error_m.push_back(s.truth.rcm_error_m);
   // in the approach the second task is the tip-to-incision error |TR| (the paper's Fig. 5a)
-  series.task_error_m.push_back(insertion ? s.path_error_m : s.control->tip_to_incision_m);
-  series.trocar_force_n.push_back(s.trocar_force_n);
-  series.trocar_displacement_m.push_back(s.trocar_displacement_m);
-  series.p_WT.push_back(s.control->p_WT);
+  series.task_error_m.push_back(insertion ? s.truth.path_error_m : s.truth.tip_to_incision_m);
+  series.trocar_force_n.push_back(s.truth.trocar_force_n);
+  series.trocar_displacement_m.push_back(s.truth.trocar_displacement_m);
+  series.p_WT.push_back(s.truth.p_WT);
 }
 
 bool writeRunFigures(const std::string& dir, const PlotCollector& c,

@@ -52,12 +52,12 @@ class LastSample : public run::StepObserver {
  public:
   void onStep(const run::StepSample& s) override {
     t_s = s.t_s;
-    q = *s.q;
+    q = *s.truth.q;
     plant = s.plant;
-    phase = control::toString(s.control->phase);
-    rcm = s.control->rcm_error_m;
-    path = s.path_error_m;
-    p_WT = s.control->p_WT;
+    phase = control::toString(s.phase());
+    rcm = s.truth.rcm_error_m;
+    path = s.truth.path_error_m;
+    p_WT = s.truth.p_WT;
   }
   double t_s{0.0};
   control::JointVector q;

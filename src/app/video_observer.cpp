@@ -30,13 +30,13 @@ void VideoObserver::onStep(const run::StepSample& s) {
   const double due = first_t_ + static_cast<double>(frames_due_) / fps_;
   if (s.t_s + 1e-9 < due) return;
   while (first_t_ + static_cast<double>(frames_due_) / fps_ <= s.t_s + 1e-9) ++frames_due_;
-  mjData* d = s.plant ? s.plant->data() : view_.pose(*s.q, s.t_s);
+  mjData* d = s.plant ? s.plant->data() : view_.pose(*s.truth.q, s.t_s);
   render::OverlayState o;
   o.t_s = s.t_s;
-  o.phase = control::toString(s.control->phase);
-  o.rcm_error_m = s.control->rcm_error_m;
-  o.path_error_m = s.path_error_m;
-  o.p_WT = s.control->p_WT;
+  o.phase = control::toString(s.phase());
+  o.rcm_error_m = s.truth.rcm_error_m;
+  o.path_error_m = s.truth.path_error_m;
+  o.p_WT = s.truth.p_WT;
   recorder_.update(s.t_s, d, o);
 }
 

@@ -11,45 +11,20 @@
 
 namespace rcmsim::control {
 
-const char* toString(Phase phase) {
-  switch (phase) {
-    case Phase::Approach: return "approach";
-    case Phase::Insertion: return "insertion";
-    case Phase::Done: return "done";
-  }
-  return "unknown";
-}
-
-const char* toString(ControlStatus status) {
-  switch (status) {
-    case ControlStatus::Ok: return "ok";
-    case ControlStatus::TipAtIncision: return "tip_at_incision";
-    case ControlStatus::TipBesideAxis: return "tip_beside_axis";
-    case ControlStatus::MisalignmentTooLarge: return "misalignment_too_large";
-    case ControlStatus::ToolPointsAway: return "tool_points_away";
-    case ControlStatus::FlangeAtIncision: return "flange_at_incision";
-    case ControlStatus::NonFiniteInput: return "non_finite_input";
-    case ControlStatus::NumericalFailure: return "numerical_failure";
-  }
-  return "unknown";
-}
-
 ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path,
                            const Eigen::Vector3d& p_WR, const ControllerConfig& config,
                            std::unique_ptr<InsertionLaw> law)
-    : arm_(arm), tool_(tool), path_(std::move(path)), p_WR_(p_WR), p_WR_nominal_(p_WR), config_(config),
+    : arm_(arm), tool_(tool), path_(std::move(path)), p_WR_nominal_(p_WR), config_(config),
       law_(std::move(law)), follower_(path_), limiter_(config.limits, config.period), corner_(path_) {
   arm_.validate();
   tool_.validate();
   config_.validate();
-  if (!p_WR_.allFinite()) throw std::invalid_argument("controller: incision point p_WR is not finite");
-  entry_W_ = (path_.point(1) - path_.point(0)).normalized();
-  beta_path_ = config_.beta;
-  if (!law_) {
-    law_ = makeInsertionLaw(config_);
-    paper_law_ = config_.method == ControlMethod::TaskPriority;
-    if (config_.method == ControlMethod::AugmentedJacobian) beta_path_ = -config_.augmented.k_task;
+  if (!p_WR_nominal_.allFinite()) {
+    throw std::invalid_argument("controller: incision point p_WR is not finite");
   }
+  entry_W_ = (path_.point(1) - path_.point(0)).normalized();
+  if (!law_) law_ = makeInsertionLaw(config_);
+  beta_path_ = law_->returnGain(config_);
   geometry_.alignment = &align_;
   geometry_.config = &config_;
   mapping_.method = config_.null_space == NullSpaceMethod::Svd ? JointMappingMethod::Svd
@@ -64,28 +39,27 @@ ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path
   }
   M_W_.setZero(arm_.dof, 3);
   J_E_.setZero(6, arm_.dof);
-  handover_.setZero(arm_.dof);
+  initial_.p_WR = p_WR_nominal_;
+  initial_.handover.setZero(arm_.dof);
+  state_ = initial_;
 }
 
 void ControlStack::reset() {
-  phase_ = Phase::Approach;
+  // every piece of state back to what the constructor left: a reset stack is a new one
+  state_ = initial_;
   follower_.reset();
   limiter_.reset();
   scaling_.reset();
   handover_scale_.reset();
-  start_handover_ = false;
   corner_.reset();
   law_->reset();
-  p_WR_ = p_WR_nominal_;
-  v_WR_.setZero();
-  offset_W_.setZero();
 }
 
 void ControlStack::setIncisionEstimate(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& v_WR) {
   if (!p_WR.allFinite() || !v_WR.allFinite()) return;
-  p_WR_ = p_WR;
-  v_WR_ = v_WR;
-  offset_W_ = p_WR_ - p_WR_nominal_;
+  state_.p_WR = p_WR;
+  state_.v_WR = v_WR;
+  state_.offset_W = state_.p_WR - p_WR_nominal_;
 }
 
 double ControlStack::pathDistance(const Eigen::Vector3d& p_W) const {
@@ -111,20 +85,13 @@ void ControlStack::hold(ControlStatus status, ControlStepResult& out) {
   }
 }
 
-bool ControlStack::brake(ControlStepResult& out) {
-  out.twist_E.setZero();
-  out.v_t_W.setZero();
-  out.speed_scale = 0.0;
-  out.qd_cmd.setZero(arm_.dof);
-  out.limited = limiter_.limit(out.qd_cmd, out.qd_cmd);
-  return out.limited;
-}
+bool ControlStack::brake(ControlStepResult& out) { return brakeStep(limiter_, arm_.dof, out); }
 
 ScaleRateBounds ControlStack::secondaryRateBounds(const JointVector& g) const {
   ScaleRateBounds rb = scaleRateBounds(g, config_.limits, config_.limit_margin);
   // the path's speed changes no faster than the RCM loop corrects: from rest to full speed in
   // no less than speed_ramp_time_constants alignment time constants (1/lambda)
-  if (phase_ != Phase::Approach) {
+  if (state_.phase != Phase::Approach) {
     rb.rate = std::min(rb.rate, config_.lambda / config_.speed_ramp_time_constants);
   }
   return rb;
@@ -207,15 +174,15 @@ void ControlStack::commandScaled(const JointVector& f_task, const JointVector& g
   // a phase switch does not stop the secondary motion in one step: what the new phase's first
   // command leaves out of the last one (the approach's motion, the path's last tangential and
   // return-to-path terms) fades out at the limits
-  if (start_handover_) {
-    start_handover_ = false;
-    handover_ = limiter_.lastCommand() - f_task;
+  if (state_.start_handover) {
+    state_.start_handover = false;
+    state_.handover = limiter_.lastCommand() - f_task;
     handover_scale_.hold(1.0);
   }
   JointVector f = f_task;
   if (handover_scale_.sigma() > 0.0) {
-    const ScaleRateBounds hb = scaleRateBounds(handover_, config_.limits, config_.limit_margin);
-    f.noalias() += handover_scale_.update(0.0, hb, dt) * handover_;
+    const ScaleRateBounds hb = scaleRateBounds(state_.handover, config_.limits, config_.limit_margin);
+    f.noalias() += handover_scale_.update(0.0, hb, dt) * state_.handover;
   }
   const ScaleRateBounds rb = secondaryRateBounds(g);
   double sigma = scaling_.update(target, rb, dt);
@@ -240,158 +207,223 @@ void ControlStack::commandScaled(const JointVector& f_task, const JointVector& g
   if (out.limited) limitedTwist(out);
 }
 
-void ControlStack::step(const JointVector& q, ControlStepResult& out) {
-  out.phase = phase_;
-  out.path_progress = (phase_ == Phase::Done) ? 1.0 : follower_.cursor().s_max / path_.length();
+
+bool ControlStack::measure(const JointVector& q, ControlStepResult& out) {
+  out.phase = state_.phase;
+  out.path_progress =
+      (state_.phase == Phase::Done) ? 1.0 : follower_.cursor().s_max / path_.length();
   if (!q.allFinite()) {
     hold(ControlStatus::NonFiniteInput, out);
-    return;
+    return false;
   }
 
   // geometry in the flange frame E
   forwardKinematics(arm_, q, kin_);
   const Eigen::Isometry3d& X_WF = kin_.X_WF;
-  const Eigen::Matrix3d R_EW = X_WF.linear().transpose();
-  const Eigen::Vector3d& a_E = tool_.axis_F;
-  const Eigen::Vector3d ET_E = tool_.p_FT();
-  const Eigen::Vector3d ER_E = R_EW * (p_WR_ - X_WF.translation());
-  const Eigen::Vector3d TR_E = ER_E - ET_E;
-  out.p_WT = X_WF * ET_E;
-  out.a_W = X_WF.linear() * a_E;
-  out.rcm_error_m = rcmError(p_WR_, out.p_WT, out.a_W);
-  out.tip_to_incision_m = TR_E.norm();
-  if (phase_ == Phase::Insertion) {
-    out.path_error_m = path_out_.projection.distance;  // last projection, until this step's
-  } else if (phase_ == Phase::Approach) {
+  InsertionGeometry& g = geometry_;
+  g.R_EW = X_WF.linear().transpose();
+  g.a_E = tool_.axis_F;
+  g.ET_E = tool_.p_FT();
+  g.ER_E = g.R_EW * (state_.p_WR - X_WF.translation());
+  g.TR_E = g.ER_E - g.ET_E;
+  out.p_WT = X_WF * g.ET_E;
+  out.a_W = X_WF.linear() * g.a_E;
+  out.rcm_error_m = rcmError(state_.p_WR, out.p_WT, out.a_W);
+  out.tip_to_incision_m = g.TR_E.norm();
+  g.tip_to_incision_m = out.tip_to_incision_m;
+  if (state_.phase == Phase::Insertion) {
+    out.path_error_m = state_.path_out.projection.distance;  // last projection, until this step's
+  } else if (state_.phase == Phase::Approach) {
     // the tip is not on the path yet: its distance to the path's start, the incision point
     out.path_error_m = out.tip_to_incision_m;
   } else {
     // outside the insertion the follower does not project; look without moving it
     PathProjection pr;
-    follower_.peek(out.p_WT - offset_W_, config_.path_window_segments, config_.path_jump_distance,
-                   pr);
+    follower_.peek(out.p_WT - state_.offset_W, config_.path_window_segments,
+                   config_.path_jump_distance, pr);
     out.path_error_m = pr.distance;
   }
 
   // guards on the alignment geometry
-  const double dist_ER = ER_E.norm();
+  const double dist_ER = g.ER_E.norm();
   if (!(dist_ER > 1e-9)) {
     out.e1_norm = 0.0;
     hold(ControlStatus::FlangeAtIncision, out);
-    return;
+    return false;
   }
-  const double cos_au = a_E.dot(ER_E) / dist_ER;
-  out.e1_norm = a_E.cross(ER_E / dist_ER).norm();
+  const double cos_au = g.a_E.dot(g.ER_E) / dist_ER;
+  out.e1_norm = g.a_E.cross(g.ER_E / dist_ER).norm();
   if (cos_au < 0.0) {
     hold(ControlStatus::ToolPointsAway, out);
-    return;
+    return false;
   }
   if (cos_au < std::cos(config_.max_misalignment)) {
     hold(ControlStatus::MisalignmentTooLarge, out);
-    return;
+    return false;
   }
 
   // first task: alignment
-  AlignmentTask::compute(ER_E, a_E, config_.lambda, config_.null_space, config_.svd_rank_tolerance,
-                         align_);
+  AlignmentTask::compute(g.ER_E, g.a_E, config_.lambda, config_.null_space,
+                         config_.svd_rank_tolerance, align_);
+  return true;
+}
 
-  // phase logic and second task
-  ControlStatus status = ControlStatus::Ok;
-  Twist tau2 = Twist::Zero();
+ControlStack::SecondTask ControlStack::secondTask(ControlStepResult& out) {
+  const InsertionGeometry& g = geometry_;
+  SecondTask task;
   out.v_t_W.setZero();
   out.limited = false;
   out.speed_scale = 1.0;
-  geometry_.R_EW = R_EW;
-  geometry_.ER_E = ER_E;
-  geometry_.ET_E = ET_E;
-  geometry_.TR_E = TR_E;
-  geometry_.a_E = a_E;
-  geometry_.tip_to_incision_m = out.tip_to_incision_m;
-  if (phase_ == Phase::Approach && out.tip_to_incision_m < config_.approach_tolerance) {
-    phase_ = Phase::Insertion;
+  if (state_.phase == Phase::Approach && out.tip_to_incision_m < config_.approach_tolerance) {
+    state_.phase = Phase::Insertion;
     scaling_.reset();  // the path starts from rest
-    start_handover_ = enforce();
+    state_.start_handover = enforce();
     law_->start(geometry_);
   }
-  bool insertion_twist = false;
-  Eigen::Vector3d v_fixed_W = Eigen::Vector3d::Zero();  // beta d, not time-scaled
-  Eigen::Vector3d v_dir_W = Eigen::Vector3d::Zero();    // alpha K, time-scaled by sigma
-  InsertionStatus ins = InsertionStatus::Ok;
-  if (phase_ == Phase::Approach) {
-    tau2 = ApproachTask::twist(TR_E, config_.approach_gain);
+  // report mode: a law that gives its own twist (the paper's eq (34)) instead of tau_f + T_W v_t
+  task.report_twist = !enforce() && state_.phase != Phase::Approach && law_->hasReportTwist();
+  if (state_.phase == Phase::Approach) {
+    task.tau2 = ApproachTask::twist(g.TR_E, config_.approach_gain);
     if (config_.entry_alignment_gain > 0.0) {
-      tau2 += ApproachTask::entryAlignmentTwist(a_E, R_EW * entry_W_, ER_E,
-                                                config_.entry_alignment_gain);
+      task.tau2 += ApproachTask::entryAlignmentTwist(g.a_E, g.R_EW * entry_W_, g.ER_E,
+                                                     config_.entry_alignment_gain);
     }
-  } else if (phase_ == Phase::Insertion) {
-    follower_.step(out.p_WT - offset_W_, beta_path_, config_.v_tissue, config_.path_end_tolerance,
-                   config_.path_window_segments, config_.path_jump_distance, path_out_);
-    out.path_error_m = path_out_.projection.distance;
-    if (path_out_.at_end) {
-      phase_ = Phase::Done;
-      start_handover_ = enforce();  // the path's last command fades out too
+  } else if (state_.phase == Phase::Insertion) {
+    follower_.step(out.p_WT - state_.offset_W, beta_path_, config_.v_tissue,
+                   config_.path_end_tolerance, config_.path_window_segments,
+                   config_.path_jump_distance, state_.path_out);
+    out.path_error_m = state_.path_out.projection.distance;
+    if (state_.path_out.at_end) {
+      state_.phase = Phase::Done;
+      state_.start_handover = enforce();  // the path's last command fades out too
     } else {
-      out.v_t_W = path_out_.v_t_W;
+      out.v_t_W = state_.path_out.v_t_W;
       if (enforce()) {
-        insertion_twist = true;
-        v_fixed_W = beta_path_ * path_out_.projection.d_W;
-        v_dir_W = path_out_.alpha * path_out_.projection.K_s;  // turned at vertices below
-      } else if (!paper_law_) {
-        insertion_twist = true;  // tau = tau_f + T_W v_t below
+        task.insertion_twist = true;
+        task.v_fixed_W = beta_path_ * state_.path_out.projection.d_W;
+        // turned at vertices by the enforce command
+        task.v_dir_W = state_.path_out.alpha * state_.path_out.projection.K_s;
+      } else if (!task.report_twist) {
+        task.insertion_twist = true;  // tau = tau_f + T_W v_t
       } else {
-        const Eigen::Vector3d v_t_E = R_EW * path_out_.v_t_W;
-        tau2 = InsertionTask::twist(v_t_E, TR_E, ET_E, a_E, config_.min_insertion_depth,
-                                    config_.min_axial_cosine, ins);
+        task.v_t_E = g.R_EW * state_.path_out.v_t_W;
+        task.tip_moves = true;
       }
     }
   }
-  out.phase = phase_;
-  if (phase_ == Phase::Insertion) out.path_progress = path_out_.progress;
-  if (phase_ == Phase::Done) out.path_progress = 1.0;
+  out.phase = state_.phase;
+  if (state_.phase == Phase::Insertion) out.path_progress = state_.path_out.progress;
+  if (state_.phase == Phase::Done) out.path_progress = 1.0;
+  return task;
+}
 
+ControlStatus ControlStack::statusOf(InsertionStatus ins) {
+  if (ins == InsertionStatus::TipAtIncision) return ControlStatus::TipAtIncision;
+  if (ins == InsertionStatus::TipBesideAxis) return ControlStatus::TipBesideAxis;
+  if (ins == InsertionStatus::NonFinite) return ControlStatus::NumericalFailure;
+  return ControlStatus::Ok;
+}
+
+void ControlStack::step(const JointVector& q, ControlStepResult& out) {
+  if (!measure(q, out)) return;
+  SecondTask task = secondTask(out);
   flangeJacobianFlange(arm_, kin_, J_E_);
   // a moving incision estimate: the whole tool translates with it
-  const bool feed_forward = !v_WR_.isZero(0.0);
-  Twist ff_E = Twist::Zero();
-  if (feed_forward) ff_E.head<3>() = R_EW * v_WR_;
-  const bool use_law = phase_ != Phase::Approach && (enforce() || !paper_law_);
-  if (use_law) {
-    geometry_.need_tip_map = insertion_twist;
-    law_->compute(geometry_, law_out_);
-    ins = law_out_.status;
+  task.feed_forward = !state_.v_WR.isZero(0.0);
+  if (task.feed_forward) task.ff_E.head<3>() = geometry_.R_EW * state_.v_WR;
+  task.use_law = state_.phase != Phase::Approach && !task.report_twist;
+  if (task.use_law) {
+    geometry_.need_tip_map = task.insertion_twist;
+    law_->compute(geometry_, state_.law_out);
+    task.ins = state_.law_out.status;
   }
-  if (!enforce()) {
-    // the unlimited controller: eq (34) tau = tau1 + N tau2 (another law: tau_f + T_W v_t),
-    // then the joint mapping
-    if (ins == InsertionStatus::TipAtIncision) status = ControlStatus::TipAtIncision;
-    if (ins == InsertionStatus::TipBesideAxis) status = ControlStatus::TipBesideAxis;
-    if (ins == InsertionStatus::NonFinite) status = ControlStatus::NumericalFailure;
-    if (use_law) {
-      out.twist_E = law_out_.tau_f;
-      if (insertion_twist) out.twist_E.noalias() += law_out_.T_W * out.v_t_W;
-    } else {
-      out.twist_E = align_.tau1;
-      out.twist_E.noalias() += align_.N * tau2;
-    }
-    if (feed_forward) out.twist_E += ff_E;
-    if (!out.twist_E.allFinite()) {
-      hold(ControlStatus::NumericalFailure, out);
-      return;
-    }
-    const JointMappingResult m = JointMapping::map(arm_, J_E_, out.twist_E, q, mapping_, out.qd_cmd);
-    if (!m.finite) {
-      hold(ControlStatus::NumericalFailure, out);
-      return;
-    }
-    out.velocity_scale = m.scale;
-    out.damping = m.damping;
-    out.twist_E *= m.scale;  // the twist actually commanded
-    out.status = status;
-    if (use_law) law_->advance(out.v_t_W, m.scale, config_.period);
+  if (enforce()) {
+    commandEnforced(q, task, out);
+  } else {
+    commandReport(q, task, out);
+  }
+}
+
+void ControlStack::commandReport(const JointVector& q, SecondTask& task, ControlStepResult& out) {
+  // the unlimited controller: tau = tau1 + N tau2 in the approach, the law's tau_f + T_W v_t
+  // (or its own report twist) after it, then the joint mapping
+  if (task.report_twist) {
+    law_->reportTwist(geometry_, task.tip_moves ? &task.v_t_E : nullptr, out.twist_E, task.ins);
+  } else if (task.use_law) {
+    out.twist_E = state_.law_out.tau_f;
+    if (task.insertion_twist) out.twist_E.noalias() += state_.law_out.T_W * out.v_t_W;
+  } else {
+    out.twist_E = align_.tau1;
+    out.twist_E.noalias() += align_.N * task.tau2;
+  }
+  const ControlStatus status = statusOf(task.ins);
+  if (task.feed_forward) out.twist_E += task.ff_E;
+  if (!out.twist_E.allFinite()) {
+    hold(ControlStatus::NumericalFailure, out);
     return;
   }
+  const JointMappingResult m = JointMapping::map(arm_, J_E_, out.twist_E, q, mapping_, out.qd_cmd);
+  if (!m.finite) {
+    hold(ControlStatus::NumericalFailure, out);
+    return;
+  }
+  out.velocity_scale = m.scale;
+  out.damping = m.damping;
+  out.twist_E *= m.scale;  // the twist actually commanded
+  out.status = status;
+  if (state_.phase != Phase::Approach) law_->advance(out.v_t_W, m.scale, config_.period);
+}
 
-  // enforce: qd = f + sigma g, f the part that is never scaled for the secondary task
+void ControlStack::approachTerms(const SecondTask& task, JointVector& f, JointVector& g,
+                                 ControlStepResult& out) {
+  // the whole twist, capped in tip and angular speed, ramped from rest by sigma
+  Twist tau = align_.tau1;
+  tau.noalias() += align_.N * task.tau2;
+  const double w_norm = tau.tail<3>().norm();
+  const double v_tip = (tau.head<3>() + tau.tail<3>().cross(geometry_.ET_E)).norm();
+  double cap = 1.0;
+  if (v_tip > config_.max_tip_speed) cap = std::min(cap, config_.max_tip_speed / v_tip);
+  if (w_norm > config_.max_tool_angular_speed) {
+    cap = std::min(cap, config_.max_tool_angular_speed / w_norm);
+  }
+  tau *= cap;
+  inverse_.apply(tau, g);
+  g += inverse_.selfMotion();
+  f.setZero();
+  out.twist_E = tau;
+}
+
+double ControlStack::insertionTerms(SecondTask& task, JointVector& f, JointVector& g,
+                                    ControlStepResult& out) {
+  // Insertion or Done: the law's own part (the alignment) and the self-motion are never scaled
+  inverse_.apply(state_.law_out.tau_f, f);
+  f += inverse_.selfMotion();
+  g.setZero();
+  out.twist_E = state_.law_out.tau_f;
+  if (!task.insertion_twist) return 1.0;
+  // M_W: world tip velocity -> joint velocity through the law's tip map and J#
+  task.NT = state_.law_out.T_W;  // world tip velocity -> flange twist
+  for (int c = 0; c < 3; ++c) {
+    JointVector col;
+    inverse_.apply(task.NT.col(c), col);
+    M_W_.col(c) = col;
+  }
+  task.status = statusOf(task.ins);
+  f.noalias() += M_W_ * task.v_fixed_W;
+  // the vertices ahead: the speed target and the turn of the tangential velocity
+  double w_next = 0.0;
+  const JointVector g_seg = M_W_ * task.v_dir_W;
+  const double target = cornerTarget(state_.path_out.projection, g_seg, w_next);
+  const Eigen::Vector3d K = corner_.direction(state_.path_out.projection, w_next);
+  task.v_dir_W = state_.path_out.alpha * K;
+  g.noalias() = M_W_ * task.v_dir_W;
+  out.v_t_W = task.v_fixed_W + task.v_dir_W;  // at sigma = 1; scaled below
+  return target;
+}
+
+void ControlStack::commandEnforced(const JointVector& q, SecondTask& task,
+                                   ControlStepResult& out) {
+  // qd = f + sigma g, f the part that is never scaled for the secondary task
   const JointMappingResult m = inverse_.factor(arm_, J_E_, q, mapping_);
   if (!m.finite) {
     hold(ControlStatus::NumericalFailure, out);
@@ -400,54 +432,14 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
   out.damping = m.damping;
   JointVector f(arm_.dof), g(arm_.dof);
   double target = 1.0;
-  Eigen::Matrix<double, 6, 3> NT = Eigen::Matrix<double, 6, 3>::Zero();
-  if (phase_ == Phase::Approach) {
-    // the whole twist, capped in tip and angular speed, ramped from rest by sigma
-    Twist tau = align_.tau1;
-    tau.noalias() += align_.N * tau2;
-    const double w_norm = tau.tail<3>().norm();
-    const double v_tip = (tau.head<3>() + tau.tail<3>().cross(ET_E)).norm();
-    double cap = 1.0;
-    if (v_tip > config_.max_tip_speed) cap = std::min(cap, config_.max_tip_speed / v_tip);
-    if (w_norm > config_.max_tool_angular_speed) {
-      cap = std::min(cap, config_.max_tool_angular_speed / w_norm);
-    }
-    tau *= cap;
-    inverse_.apply(tau, g);
-    g += inverse_.selfMotion();
-    f.setZero();
-    out.twist_E = tau;
+  if (state_.phase == Phase::Approach) {
+    approachTerms(task, f, g, out);
   } else {
-    // Insertion or Done: the law's own part (the alignment) and the self-motion are never scaled
-    inverse_.apply(law_out_.tau_f, f);
-    f += inverse_.selfMotion();
-    g.setZero();
-    out.twist_E = law_out_.tau_f;
-    if (insertion_twist) {
-      // M_W: world tip velocity -> joint velocity through the law's tip map and J#
-      NT = law_out_.T_W;  // world tip velocity -> flange twist
-      for (int c = 0; c < 3; ++c) {
-        JointVector col;
-        inverse_.apply(NT.col(c), col);
-        M_W_.col(c) = col;
-      }
-      if (ins == InsertionStatus::TipAtIncision) status = ControlStatus::TipAtIncision;
-      if (ins == InsertionStatus::TipBesideAxis) status = ControlStatus::TipBesideAxis;
-      if (ins == InsertionStatus::NonFinite) status = ControlStatus::NumericalFailure;
-      f.noalias() += M_W_ * v_fixed_W;
-      // the vertices ahead: the speed target and the turn of the tangential velocity
-      double w_next = 0.0;
-      const JointVector g_seg = M_W_ * v_dir_W;
-      target = cornerTarget(path_out_.projection, g_seg, w_next);
-      const Eigen::Vector3d K = corner_.direction(path_out_.projection, w_next);
-      v_dir_W = path_out_.alpha * K;
-      g.noalias() = M_W_ * v_dir_W;
-      out.v_t_W = v_fixed_W + v_dir_W;  // at sigma = 1; scaled below
-    }
+    target = insertionTerms(task, f, g, out);
   }
-  if (feed_forward) {
+  if (task.feed_forward) {
     JointVector f_ff;
-    inverse_.apply(ff_E, f_ff);
+    inverse_.apply(task.ff_E, f_ff);
     f += f_ff;
   }
   if (!f.allFinite() || !g.allFinite() || !out.twist_E.allFinite()) {
@@ -455,19 +447,20 @@ void ControlStack::step(const JointVector& q, ControlStepResult& out) {
     return;
   }
   commandScaled(f, g, target, out);
-  if (phase_ == Phase::Approach) {
+  if (state_.phase == Phase::Approach) {
     out.twist_E *= out.speed_scale * out.velocity_scale;
   } else {
     out.twist_E *= out.velocity_scale;
   }
-  if (insertion_twist) {
-    corner_.advance(out.speed_scale * out.velocity_scale * path_out_.alpha * config_.period);
-    out.v_t_W = v_fixed_W + out.speed_scale * v_dir_W;
-    out.twist_E.noalias() += out.velocity_scale * (NT * out.v_t_W);
+  if (task.insertion_twist) {
+    corner_.advance(out.speed_scale * out.velocity_scale * state_.path_out.alpha *
+                    config_.period);
+    out.v_t_W = task.v_fixed_W + out.speed_scale * task.v_dir_W;
+    out.twist_E.noalias() += out.velocity_scale * (task.NT * out.v_t_W);
   }
-  if (feed_forward) out.twist_E.noalias() += out.velocity_scale * ff_E;
-  out.status = status;
-  if (use_law) law_->advance(out.v_t_W, out.velocity_scale, config_.period);
+  if (task.feed_forward) out.twist_E.noalias() += out.velocity_scale * task.ff_E;
+  out.status = task.status;
+  if (task.use_law) law_->advance(out.v_t_W, out.velocity_scale, config_.period);
 }
 
 }  // namespace rcmsim::control

@@ -26,46 +26,46 @@ double CornerPlan::maxWindow(std::size_t j) const {
 }
 
 void CornerPlan::open(std::size_t j, double w) {
-  window_vertex_ = j;
-  window_w_ = w;
-  lambda_ = 0.0;  // from K1, even when opened late: the command stays continuous
+  state_.window_vertex = j;
+  state_.window_w = w;
+  state_.lambda = 0.0;  // from K1, even when opened late: the command stays continuous
 }
 
 Eigen::Vector3d CornerPlan::direction(const PathProjection& pr, double w_next) {
   const std::size_t k = pr.segment;
   // a window closes when its turn is done and the tip is past the vertex (a tip that lags the
   // commanded turn keeps K2 until it gets there), or once the tip is two segments further on
-  if (window_vertex_ != kNone && k >= window_vertex_ &&
-      (lambda_ >= 1.0 || k > window_vertex_ + 1)) {
-    handled_vertex_ = std::max(handled_vertex_, window_vertex_);
-    window_vertex_ = kNone;
+  if (state_.window_vertex != kNone && k >= state_.window_vertex &&
+      (state_.lambda >= 1.0 || k > state_.window_vertex + 1)) {
+    state_.handled_vertex = std::max(state_.handled_vertex, state_.window_vertex);
+    state_.window_vertex = kNone;
   }
   // the vertex behind: a tip that cut inside the corner (or ran on during the last turn) can
   // reach segment k before the window of vertex k opened; it turns now
-  if (window_vertex_ == kNone && k >= 1 && handled_vertex_ < k) {
-    const double w = planned_vertex_ == k ? planned_w_ : std::min(w_next, maxWindow(k));
+  if (state_.window_vertex == kNone && k >= 1 && state_.handled_vertex < k) {
+    const double w = state_.planned_vertex == k ? state_.planned_w : std::min(w_next, maxWindow(k));
     if (w > 0.0) {
       open(k, w);
     } else {
-      handled_vertex_ = k;
+      state_.handled_vertex = k;
     }
   }
   // the vertex ahead
   const std::size_t j_next = k + 1;
-  if (window_vertex_ == kNone && j_next + 1 < path_->size()) {
+  if (state_.window_vertex == kNone && j_next + 1 < path_->size()) {
     const double w = std::min(w_next, maxWindow(j_next));
-    planned_vertex_ = j_next;
-    planned_w_ = w;
+    state_.planned_vertex = j_next;
+    state_.planned_w = w;
     if (w > 0.0 && path_->arcLengthAt(j_next) - pr.s <= w) open(j_next, w);
   }
-  if (window_vertex_ == kNone) return pr.K_s;
-  const std::size_t j = window_vertex_;
-  return (1.0 - lambda_) * path_->tangent(j - 1) + lambda_ * path_->tangent(j);
+  if (state_.window_vertex == kNone) return pr.K_s;
+  const std::size_t j = state_.window_vertex;
+  return (1.0 - state_.lambda) * path_->tangent(j - 1) + state_.lambda * path_->tangent(j);
 }
 
 void CornerPlan::advance(double ds) {
-  if (window_vertex_ == kNone) return;
-  lambda_ = std::min(1.0, lambda_ + std::max(ds, 0.0) / (2.0 * window_w_));
+  if (state_.window_vertex == kNone) return;
+  state_.lambda = std::min(1.0, state_.lambda + std::max(ds, 0.0) / (2.0 * state_.window_w));
 }
 
 }  // namespace rcmsim::control

@@ -34,4 +34,19 @@ void TaskPriorityLaw::compute(const InsertionGeometry& g, InsertionLawOutput& ou
   out.status = ins;
 }
 
+void TaskPriorityLaw::reportTwist(const InsertionGeometry& g, const Eigen::Vector3d* v_t_E,
+                                  Twist& tau_E, InsertionStatus& status) {
+  // eq (34): tau = tau1 + N tau2, tau2 the insertion task for v_t (zero when the tip rests)
+  const AlignmentTaskData& align = *g.alignment;
+  const ControllerConfig& cfg = *g.config;
+  Twist tau2 = Twist::Zero();
+  status = InsertionStatus::Ok;
+  if (v_t_E != nullptr) {
+    tau2 = InsertionTask::twist(*v_t_E, g.TR_E, g.ET_E, g.a_E, cfg.min_insertion_depth,
+                                cfg.min_axial_cosine, status);
+  }
+  tau_E = align.tau1;
+  tau_E.noalias() += align.N * tau2;
+}
+
 }  // namespace rcmsim::control

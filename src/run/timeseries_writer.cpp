@@ -13,6 +13,8 @@ std::string TimeseriesWriter::header(int dof) {
   for (int i = 1; i <= dof; ++i) h += ",q" + std::to_string(i) + "_rad";
   for (int i = 1; i <= dof; ++i) h += ",qd_cmd" + std::to_string(i) + "_rad_s";
   h += ",trocar_force_n,trocar_displacement_m,status,speed_scale,limited";
+  h += ",belief_rcm_error_m,belief_path_error_m,belief_incision_x_m,belief_incision_y_m,"
+       "belief_incision_z_m";
   return h;
 }
 
@@ -51,6 +53,9 @@ std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
   n = put(buf, n, r.status);
   n = put(buf, n, r.speed_scale);
   n = put(buf, n, r.limited ? 1 : 0);
+  n = put(buf, n, r.belief_rcm_error_m);
+  n = put(buf, n, r.belief_path_error_m);
+  for (int i = 0; i < 3; ++i) n = put(buf, n, r.belief_p_WR[i]);
   buf[n++] = '\n';
   return n;
 }

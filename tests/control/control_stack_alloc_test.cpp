@@ -2,32 +2,8 @@
 // step allocate nothing: global operator new is replaced in this test binary to count calls.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "closed_loop_support.hpp"
-
-// GCC 12 reports the free() of a replaced operator delete as mismatched with the replaced
-// operator new once both are inlined into one caller; the pair is matched (malloc/free).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 namespace rcmsim::control {
 namespace {
@@ -51,14 +27,14 @@ TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
   ControlStepResult out;
   int phases_seen[3] = {0, 0, 0};
   int steps = 0;
-  const long before = g_allocations.load();
+  const long before = ::rcmsim::test::g_allocations.load();
   for (; steps < 3000; ++steps) {
     stack.step(plant.q(), out);
     ++phases_seen[static_cast<int>(out.phase)];
     if (out.phase == Phase::Done && phases_seen[2] > 5) break;
     plant.step(out.qd_cmd, out.twist_E, 0.1);
   }
-  const long after = g_allocations.load();
+  const long after = ::rcmsim::test::g_allocations.load();
   std::printf("%d steps (approach %d, insertion %d, done %d): %ld allocations\n", steps, phases_seen[0],
               phases_seen[1], phases_seen[2], after - before);
   EXPECT_EQ(after - before, 0);
@@ -69,9 +45,9 @@ TEST_P(AllocationTest, StepsAllocateNothingInAnyPhase) {
 
 TEST(AllocationCounter, CountsAllocations) {
   // the counter works: a vector allocation is seen
-  const long before = g_allocations.load();
+  const long before = ::rcmsim::test::g_allocations.load();
   std::vector<double>* v = new std::vector<double>(100, 1.0);
-  const long after = g_allocations.load();
+  const long after = ::rcmsim::test::g_allocations.load();
   delete v;
   EXPECT_GE(after - before, 2);
 }

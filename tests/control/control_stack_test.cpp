@@ -82,6 +82,51 @@ TEST_F(ControlStackTest, AnalyticAndSvdVariantsGiveTheSameCommands) {
   EXPECT_GT(insertion, 100);
 }
 
+TEST_F(ControlStackTest, AResetStackRunsTheSameLoopAsANewOne) {
+  // a closed loop through approach, a sharp-cornered insertion and the end, in both limit modes:
+  // run, reset, run again gives the same commands to the bit as the first run, and a new
+  // stack's; the state after reset() is the constructor's
+  for (LimitMode mode : {LimitMode::Enforce, LimitMode::Report}) {
+    SCOPED_TRACE(mode == LimitMode::Enforce ? "enforce" : "report");
+    ControllerConfig c = cfg;
+    c.limit_mode = mode;
+    c.period = 0.001;
+    c.limits = test::pandaLimits();
+    Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+    ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, c, PlantMode::Pose, test::defaultQ(), 0.001, a_W));
+    const Eigen::Vector3d e1 = a_W.unitOrthogonal();
+    const Path path({p_WR, p_WR + 0.004 * a_W, p_WR + 0.004 * a_W + 0.003 * e1,
+                     p_WR + 0.007 * a_W + 0.003 * e1});
+    ControlStack stack(arm, tool, path, p_WR, c);
+    const ControlStack::State fresh = stack.state();
+    std::vector<std::vector<test::StepRecord>> runs(3);
+    for (int r = 0; r < 2; ++r) {
+      KinematicPlant plant(arm, PlantMode::Pose);
+      test::runLoop(stack, plant, test::defaultQ(), c.period, 40000, runs[r]);
+      if (r == 0) {
+        EXPECT_EQ(runs[0].back().out.phase, Phase::Done);
+        EXPECT_NE(stack.state().phase, fresh.phase);
+      }
+      stack.reset();
+      EXPECT_EQ(stack.state().phase, fresh.phase);
+      EXPECT_EQ(stack.state().p_WR, fresh.p_WR);
+      EXPECT_EQ(stack.state().start_handover, fresh.start_handover);
+      EXPECT_EQ(stack.state().handover, fresh.handover);
+      EXPECT_EQ(stack.state().path_out.progress, fresh.path_out.progress);
+      EXPECT_EQ(stack.state().law_out.T_W, fresh.law_out.T_W);
+    }
+    ControlStack other(arm, tool, path, p_WR, c);
+    KinematicPlant plant(arm, PlantMode::Pose);
+    test::runLoop(other, plant, test::defaultQ(), c.period, 40000, runs[2]);
+    for (int r = 1; r < 3; ++r) {
+      ASSERT_EQ(runs[r].size(), runs[0].size());
+      for (std::size_t k = 0; k < runs[0].size(); ++k) {
+        ASSERT_EQ(runs[r][k].out.qd_cmd, runs[0][k].out.qd_cmd) << "run " << r << " step " << k;
+      }
+    }
+  }
+}
+
 TEST_F(ControlStackTest, PhasesAndProgressAreMonotone) {
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Pose, test::defaultQ(), 0.1, a_W));

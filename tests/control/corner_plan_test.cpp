@@ -57,18 +57,17 @@ TEST(CornerPlan, TheTurnCutsTheVertexByThePlannedAmount) {
   EXPECT_NEAR(t.turning_time, sigma_c * u, 2e-4);
 }
 
-TEST(CornerPlan, ATipInsideTheCornerStillTurnsGradually) {
-  // the tip runs 3 windows inside the corner: its projection passes onto the second leg before
-  // it comes within w of the vertex, and the window must open there instead of being skipped
-  const Path path(
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -0.005), Eigen::Vector3d(0.005, 0, -0.005)});
+// the tip runs 3 windows inside the corner: its projection passes onto the second leg before
+// it comes within w of the vertex, and the window must open there instead of being skipped.
+// Runs that case on `plan`; returns the largest step of the direction (and the last direction)
+double largestDirectionStepInsideTheCorner(CornerPlan& plan, const Path& path, bool& turned,
+                                           Eigen::Vector3d* K_last = nullptr) {
   const double v = 3e-4, w = 5e-6, dt = 1e-4;
-  CornerPlan plan(path);
   PathCursor cursor;
   Eigen::Vector3d p(3.0 * w, 0.0, 0.0);
   Eigen::Vector3d K_prev = path.tangent(0);
   double largest_step = 0.0;
-  bool turned = false;
+  turned = false;
   for (int k = 0; k < 200000 && p.x() < 0.004; ++k) {
     PathProjection pr;
     path.projectWindowed(p, cursor, 16, 1.0, pr, true);
@@ -79,12 +78,50 @@ TEST(CornerPlan, ATipInsideTheCornerStillTurnsGradually) {
     p += v * dt * K;
     plan.advance(v * dt);
   }
+  if (K_last != nullptr) *K_last = K_prev;
+  return largest_step;
+}
+
+TEST(CornerPlan, ATipInsideTheCornerStillTurnsGradually) {
+  const Path path(
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -0.005), Eigen::Vector3d(0.005, 0, -0.005)});
+  CornerPlan plan(path);
+  bool turned = false;
+  Eigen::Vector3d K_last = Eigen::Vector3d::Zero();
+  const double largest_step = largestDirectionStepInsideTheCorner(plan, path, turned, &K_last);
   EXPECT_TRUE(turned);
   // the planned step of the direction is |K2 - K1| v dt / (2 w); a skipped window would jump by
   // |K2 - K1| = 1.41 in one step
+  const double v = 3e-4, w = 5e-6, dt = 1e-4;
   const double planned = std::sqrt(2.0) * v * dt / (2.0 * w);
   EXPECT_LE(largest_step, 1.001 * planned);
-  EXPECT_NEAR(K_prev.x(), 1.0, 1e-12);  // on along the second leg
+  EXPECT_NEAR(K_last.x(), 1.0, 1e-12);  // on along the second leg
+}
+
+TEST(CornerPlan, AResetPlanIsAFreshPlan) {
+  // the same corner run twice on one plan, reset in between: the second run turns as gradually
+  // as the first (a plan that remembered the vertex it had turned through would jump by
+  // |K2 - K1| = 1.41 at it), and the state after reset() is that of a new plan
+  const Path path(
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -0.005), Eigen::Vector3d(0.005, 0, -0.005)});
+  CornerPlan plan(path);
+  bool turned = false;
+  const double first = largestDirectionStepInsideTheCorner(plan, path, turned);
+  ASSERT_TRUE(turned);
+  EXPECT_NE(plan.state().handled_vertex, CornerPlan::State{}.handled_vertex);  // it did change
+  plan.reset();
+  const CornerPlan::State& s = plan.state();
+  const CornerPlan::State fresh{};
+  EXPECT_EQ(s.window_vertex, fresh.window_vertex);
+  EXPECT_EQ(s.window_w, fresh.window_w);
+  EXPECT_EQ(s.lambda, fresh.lambda);
+  EXPECT_EQ(s.planned_vertex, fresh.planned_vertex);
+  EXPECT_EQ(s.planned_w, fresh.planned_w);
+  EXPECT_EQ(s.handled_vertex, fresh.handled_vertex);
+  const double second = largestDirectionStepInsideTheCorner(plan, path, turned);
+  EXPECT_TRUE(turned);
+  EXPECT_EQ(second, first);
+  EXPECT_LT(second, 0.01);
 }
 
 TEST(CornerPlan, WithoutAWindowThePolylineIsFollowedExactly) {

@@ -40,8 +40,8 @@ path:
 class RcmCollector : public StepObserver {
  public:
   void onStep(const StepSample& s) override {
-    if (s.control->phase == control::Phase::Insertion && s.control->path_progress > 0.1) {
-      rcm.push_back(s.control->rcm_error_m);
+    if (s.phase() == control::Phase::Insertion && s.belief.control->path_progress > 0.1) {
+      rcm.push_back(s.truth.rcm_error_m);
     }
   }
   std::vector<double> rcm;

@@ -4,12 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
+#include "rcmsim/control/augmented_jacobian_law.hpp"
 #include "rcmsim/control/control_stack.hpp"
+#include "rcmsim/control/task_priority_law.hpp"
+#include "rcmsim/control/weighted_law.hpp"
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 
@@ -90,6 +95,59 @@ TEST_F(RunnerController, AFactoryBuiltControllerRunsTheSameRunToTheBit) {
   EXPECT_EQ(readFile((dir_ / "shipped/timeseries.csv").string()),
             readFile((dir_ / "delegate/timeseries.csv").string()));
   EXPECT_EQ(mine.rcm_error_m.max(), shipped.rcm_error_m.max());
+}
+
+TEST_F(RunnerController, ALawBuiltByHandGivesTheShippedMethodsRunToTheBit) {
+  // laws are laws: the stack asks the law what differs (its return gain, its report form),
+  // never which law it holds, so a law passed in by hand is the shipped method
+  struct Method {
+    const char* name;
+    std::function<std::unique_ptr<control::InsertionLaw>()> make;
+  };
+  const std::vector<Method> methods = {
+      {"task_priority", [] { return std::make_unique<control::TaskPriorityLaw>(); }},
+      {"augmented_jacobian", [] { return std::make_unique<control::AugmentedJacobianLaw>(); }},
+      {"weighted", [] { return std::make_unique<control::WeightedLaw>(); }}};
+  for (const Method& method : methods) {
+    for (const char* limits : {"enforce", "report"}) {
+      SCOPED_TRACE(std::string(method.name) + " " + limits);
+      const scenario::Scenario s = scenario::loadScenario(
+          std::string(RCMSIM_SCENARIO_DIR) + "/default.yaml",
+          {{"control.method", method.name}, {"control.limits", limits}});
+      RunOptions opt;
+      opt.max_sim_time = 13.0;  // 3 s into the insertion
+      opt.out_dir = (dir_ / "shipped").string();
+      std::filesystem::create_directories(opt.out_dir);
+      const RunMetrics shipped = Runner(s, RCMSIM_MODEL_DIR).run(opt);
+      opt.out_dir = (dir_ / "by_hand").string();
+      std::filesystem::create_directories(opt.out_dir);
+      const ControllerFactory by_hand = [&](const ControllerContext& c) {
+        return std::make_unique<control::ControlStack>(c.arm, c.tool, c.path, c.p_WR, c.config,
+                                                       method.make());
+      };
+      const RunMetrics mine = Runner(s, RCMSIM_MODEL_DIR, nullptr, by_hand).run(opt);
+      EXPECT_TRUE(shipped.reached_insertion);
+      EXPECT_EQ(mine.controller, shipped.controller);
+      EXPECT_EQ(mine.rcm_error_m.max(), shipped.rcm_error_m.max());
+      EXPECT_EQ(mine.path_error_m.max(), shipped.path_error_m.max());
+      EXPECT_TRUE(readFile((dir_ / "shipped/timeseries.csv").string()) ==
+                  readFile((dir_ / "by_hand/timeseries.csv").string()));
+    }
+  }
+  // and the report form is the law's own option: without it the run is another one
+  const scenario::Scenario s = scenario::loadScenario(
+      std::string(RCMSIM_SCENARIO_DIR) + "/default.yaml", {{"control.limits", "report"}});
+  RunOptions opt;
+  opt.max_sim_time = 13.0;
+  const RunMetrics paper = Runner(s, RCMSIM_MODEL_DIR).run(opt);
+  const ControllerFactory linear = [](const ControllerContext& c) {
+    control::TaskPriorityLaw::Options o;
+    o.paper_report_twist = false;
+    return std::make_unique<control::ControlStack>(c.arm, c.tool, c.path, c.p_WR, c.config,
+                                                   std::make_unique<control::TaskPriorityLaw>(o));
+  };
+  const RunMetrics other = Runner(s, RCMSIM_MODEL_DIR, nullptr, linear).run(opt);
+  EXPECT_NE(other.rcm_error_m.max(), paper.rcm_error_m.max());
 }
 
 TEST_F(RunnerController, ANonFiniteCommandAbortsTheRunInBothPlantModes) {

@@ -2,28 +2,13 @@
 // global operator new with a counting one.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "mujoco_fixture.hpp"
 #include "rcmsim/sim/dynamic_plant.hpp"
 #include "rcmsim/sim/world_loader.hpp"
+#include "support/counting_new.hpp"
 
 // the shipped Panda has 7 joints
 [[maybe_unused]] static constexpr int kTestArmDof = 7;
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace rcmsim::sim {
 namespace {
@@ -39,7 +24,7 @@ TEST(DynamicPlantAllocation, StepAndReadoutsDoNotAllocate) {
   cmd[0] = 0.05;
   p.step(cmd);  // warm-up outside the counted window
 
-  const long before = g_allocations.load();
+  const long before = ::rcmsim::test::g_allocations.load();
   double sink = 0.0;
   int contacts = 0;
   for (int s = 0; s < 200; ++s) {
@@ -49,15 +34,15 @@ TEST(DynamicPlantAllocation, StepAndReadoutsDoNotAllocate) {
             p.p_WTrocar().y() + (p.stateFinite() ? 1.0 : 0.0);
     contacts += p.trocarContactCount();
   }
-  const long during = g_allocations.load() - before;
+  const long during = ::rcmsim::test::g_allocations.load() - before;
   std::printf("  allocations in 200 control periods: %ld (contacts seen %d, checksum %.3g)\n",
               during, contacts, sink);
   EXPECT_EQ(during, 0);
   EXPECT_GT(contacts, 0);  // the contact path was exercised
   // the counter itself works
-  const long probe = g_allocations.load();
+  const long probe = ::rcmsim::test::g_allocations.load();
   auto* leak_check = new int(3);
-  EXPECT_EQ(g_allocations.load(), probe + 1);
+  EXPECT_EQ(::rcmsim::test::g_allocations.load(), probe + 1);
   delete leak_check;
 }
 

@@ -20,7 +20,7 @@ namespace rcmsim::control {
 /// rank when p_rcm reaches the tip (l = 1, the tip at the incision): mu^2 = d0^2 (1 - (s/d0)^2)
 /// for s = sigma_min(J_a) < d0 = min_insertion_depth, else 0. The tip velocity gets the same
 /// axial blend near the pivot as the other laws (axialBlendMatrix). The tip's return-to-path
-/// gain is k_task (ControlStack sets the path follower's beta to -k_task). l starts at the
+/// gain is k_task (returnGain(): the path follower's beta is -k_task). l starts at the
 /// projection of R on the tool at the switch to insertion and is integrated from the commanded
 /// dl, clamped to [0, 1]. The remaining freedom (the roll about the tool axis, and the arm's
 /// redundancy) is left to the minimum-norm solution and the joint mapping's self-motion.
@@ -31,6 +31,10 @@ class AugmentedJacobianLaw final : public InsertionLaw {
   void start(const InsertionGeometry& geometry) override;
   void compute(const InsertionGeometry& geometry, InsertionLawOutput& out) override;
   void advance(const Eigen::Vector3d& v_t_W, double scale, double dt) override;
+  /// The tip's return-to-path gain is the law's k_task: beta = -config.augmented.k_task.
+  double returnGain(const ControllerConfig& config) const override {
+    return -config.augmented.k_task;
+  }
 
   /// The RCM point's parameter l along the tool (0: flange, 1: tip).
   double lineParameter() const { return l_; }

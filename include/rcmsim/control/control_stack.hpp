@@ -45,7 +45,9 @@ namespace rcmsim::control {
 /// step() allocates nothing.
 /// The insertion law (tau1 + N T v_t above) is an InsertionLaw: config.method picks a shipped one
 /// (docs/controllers.md); a user's law can be passed in instead. The approach, the phases, the
-/// limits and the joint mapping are the same for every law.
+/// limits and the joint mapping are the same for every law, and the stack never asks which law
+/// it holds: the law's returnGain() and hasReportTwist() say what differs, so a law built by
+/// hand gives the run of the method that ships it.
 class ControlStack final : public Controller {
  public:
   /// Builds the stack; validates arm, tool and config (throws std::invalid_argument). `law`
@@ -65,10 +67,10 @@ class ControlStack final : public Controller {
   void step(const JointVector& q, ControlStepResult& out) override;
 
   /// Returns the current phase.
-  Phase phase() const { return phase_; }
+  Phase phase() const { return state_.phase; }
   /// Returns the incision point the controller targets (m, world): the nominal one, or the last
   /// estimate given to setIncisionEstimate().
-  const Eigen::Vector3d& incisionPoint() const override { return p_WR_; }
+  const Eigen::Vector3d& incisionPoint() const override { return state_.p_WR; }
   /// Returns the nominal incision point given at construction (m, world).
   const Eigen::Vector3d& nominalIncisionPoint() const override { return p_WR_nominal_; }
   /// Moves the controller's incision point to the estimate p_WR (m, world), moving at v_WR
@@ -95,13 +97,58 @@ class ControlStack final : public Controller {
   /// updated. Returns true while the command is not yet zero.
   bool brake(ControlStepResult& out) override;
   /// True while a phase switch's last motion is still being faded out (Enforce).
-  bool settling() const override { return start_handover_ || handover_scale_.sigma() > 0.0; }
+  bool settling() const override { return state_.start_handover || handover_scale_.sigma() > 0.0; }
   /// Returns the alignment data of the last step (flange frame).
   const AlignmentTaskData& alignment() const { return align_; }
   /// The insertion law.
   const InsertionLaw& law() const { return *law_; }
 
+ /// Everything a step changes that is not inside a component with its own reset() (the path
+  /// follower, the safety net, the speed scalings, the corner plan, the law): reset() re-assigns
+  /// the whole struct, so a reset stack is a new one.
+  struct State {
+    Phase phase{Phase::Approach};
+    Eigen::Vector3d p_WR{Eigen::Vector3d::Zero()};      ///< m, world: the incision targeted
+    Eigen::Vector3d v_WR{Eigen::Vector3d::Zero()};      ///< m/s, world: the estimate's velocity
+    Eigen::Vector3d offset_W{Eigen::Vector3d::Zero()};  ///< m, p_WR - nominal (the path's shift)
+    bool start_handover{false};  ///< a phase switch happened: fade the last command out
+    JointVector handover;        ///< rad/s, what the switch left out of the last command
+    PathFollowerOutput path_out{};  ///< the follower's last step
+    InsertionLawOutput law_out{};   ///< the law's last step
+  };
+  /// The stack's state (tests compare a reset stack with a fresh one).
+  const State& state() const { return state_; }
+
  private:
+  // what the second task asks for this step, and how the command is to be made of it
+  struct SecondTask {
+    Twist tau2{Twist::Zero()};  // approach twist (the report law's input)
+    bool insertion_twist{false};  // tau = tau_f + T_W v_t
+    bool report_twist{false};     // report mode: the law's own reportTwist()
+    bool tip_moves{false};        // report twist: v_t_E is the tip velocity (else at rest)
+    bool use_law{false};          // the law's compute() gives tau_f and T_W
+    bool feed_forward{false};     // a moving incision estimate
+    Eigen::Vector3d v_t_E{Eigen::Vector3d::Zero()};      // m/s, flange frame (report twist)
+    Eigen::Vector3d v_fixed_W{Eigen::Vector3d::Zero()};  // m/s, beta d, not time-scaled
+    Eigen::Vector3d v_dir_W{Eigen::Vector3d::Zero()};    // m/s, alpha K, time-scaled by sigma
+    Twist ff_E{Twist::Zero()};                            // the incision's feed-forward
+    Eigen::Matrix<double, 6, 3> NT{Eigen::Matrix<double, 6, 3>::Zero()};  // tip -> twist
+    InsertionStatus ins{InsertionStatus::Ok};
+    ControlStatus status{ControlStatus::Ok};  // enforce mode's status
+  };
+  static ControlStatus statusOf(InsertionStatus ins);
+  // FK, the geometry in E, the errors, the guards and the alignment task; false: held
+  bool measure(const JointVector& q, ControlStepResult& out);
+  // the phase logic and the second task
+  SecondTask secondTask(ControlStepResult& out);
+  // report mode: the twist, then the joint mapping
+  void commandReport(const JointVector& q, SecondTask& task, ControlStepResult& out);
+  // enforce mode: f, g and sigma, then the safety net
+  void commandEnforced(const JointVector& q, SecondTask& task, ControlStepResult& out);
+  void approachTerms(const SecondTask& task, JointVector& f, JointVector& g,
+                     ControlStepResult& out);
+  // returns the speed target of the vertices ahead
+  double insertionTerms(SecondTask& task, JointVector& f, JointVector& g, ControlStepResult& out);
   void hold(ControlStatus status, ControlStepResult& out);
   // enforce mode: sigma target from the vertices and the end ahead of the projection
   double cornerTarget(const PathProjection& pr, const JointVector& g, double& w_next);
@@ -115,33 +162,26 @@ class ControlStack final : public Controller {
   ArmModel arm_;
   ToolModel tool_;
   Path path_;
-  Eigen::Vector3d p_WR_;
   Eigen::Vector3d p_WR_nominal_;
-  Eigen::Vector3d v_WR_{Eigen::Vector3d::Zero()};     // m/s, the estimate's velocity
-  Eigen::Vector3d offset_W_{Eigen::Vector3d::Zero()};  // m, p_WR_ - p_WR_nominal_ (the path's shift)
   Eigen::Vector3d entry_W_;  // unit direction of the path's first segment
   ControllerConfig config_;
   std::unique_ptr<InsertionLaw> law_;
-  bool paper_law_{false};  // the shipped task-priority law: Report mode uses eq (34) directly
-  double beta_path_{0.0};  // 1/s, the follower's return-to-path gain (the law's)
-  InsertionGeometry geometry_{};
-  InsertionLawOutput law_out_{};
-  JointMappingSettings mapping_;
+  double beta_path_{0.0};  // 1/s, the follower's return-to-path gain (law_->returnGain())
+  State initial_{};
+  State state_{};
   PathFollower follower_;
-  Phase phase_{Phase::Approach};
-  KinematicsData kin_{};
-  ArmJacobian J_E_;  // 6 x dof
-  AlignmentTaskData align_{};
-  PathFollowerOutput path_out_{};
-  DampedInverse inverse_{};
   RateLimiter limiter_;
   SpeedScaling scaling_{};
   SpeedScaling handover_scale_{};  // fades the last approach command's secondary part out
-  JointVector handover_;
-  bool start_handover_{false};
   CornerPlan corner_;
-  JointByTip M_W_;  // tip
-  // velocity (world) to joint velocity through the insertion task, N and J#
+  // workspace: written before it is read in every step
+  InsertionGeometry geometry_{};
+  JointMappingSettings mapping_;
+  KinematicsData kin_{};
+  ArmJacobian J_E_;  // 6 x dof
+  AlignmentTaskData align_{};
+  DampedInverse inverse_{};
+  JointByTip M_W_;  // world tip velocity -> joint velocity through the insertion task, N and J#
 };
 
 }  // namespace rcmsim::control

@@ -7,6 +7,7 @@
 #include "rcmsim/control/arm_model.hpp"
 #include "rcmsim/control/controller_config.hpp"
 #include "rcmsim/control/path.hpp"
+#include "rcmsim/control/rate_limiter.hpp"
 
 namespace rcmsim::control {
 
@@ -55,12 +56,18 @@ struct ControlStepResult {
   Eigen::Vector3d v_t_W{Eigen::Vector3d::Zero()};  ///< m/s, tip velocity asked of the insertion
 };
 
-/// A controller the runner (run::Runner) can drive. ControlStack implements it for the shipped
-/// methods; a user's controller may implement it directly (examples/custom_controller). The
-/// runner calls, per control step: setIncisionEstimate() (when the scenario estimates the
-/// incision), step(), then pathDistance() and incisionPoint() for the metrics; after the run
-/// ends or aborts, brake() until it returns false (in enforce mode). step() is on the real-time
-/// path: it must not allocate or throw, and must give finite outputs for any finite input.
+/// One step of a controlled stop through the safety net `limiter`: the command of `dof` joints
+/// towards zero within the limits (twist, tip velocity and speed scale zero; out.limited set).
+/// Returns true while the command is not yet zero. Controllers' brake() use it.
+bool brakeStep(RateLimiter& limiter, int dof, ControlStepResult& out);
+
+/// A controller a run::Simulation can drive. ControlStack implements it for the shipped
+/// methods, CommandedController for commands from outside; a user's controller may implement it
+/// directly (examples/custom_controller). Per control step the simulation calls
+/// setIncisionEstimate() (when the scenario tracks the incision), step(), then pathDistance()
+/// and incisionPoint() for the metrics; after a watchdog abort, brake() until it returns false
+/// (in enforce mode). step() is on the real-time path: it must not allocate or throw, and must
+/// give finite outputs for any finite input.
 class Controller {
  public:
   virtual ~Controller() = default;

@@ -31,12 +31,8 @@ class CornerPlan {
  public:
   /// Plans on `path` (must outlive the plan).
   explicit CornerPlan(const Path& path) : path_(&path) {}
-  /// Forgets any window (rewind).
-  void reset() {
-    window_vertex_ = kNone;
-    window_w_ = 0.0;
-    lambda_ = 0.0;
-  }
+  /// Back to the state of a fresh plan (rewind): no window open, planned or turned through.
+  void reset() { state_ = State{}; }
 
   /// Returns the direction (not unit inside a window) for the tip's tangential velocity at the
   /// projection `pr`: K1 + lambda (K2 - K1) inside the window of a vertex, the segment's tangent
@@ -63,18 +59,26 @@ class CornerPlan {
   /// The largest window half-length at interior vertex j (m): 0.45 of the shorter segment.
   double maxWindow(std::size_t j) const;
   /// The vertex whose window is open, or kNone.
-  std::size_t windowVertex() const { return window_vertex_; }
+  std::size_t windowVertex() const { return state_.window_vertex; }
 
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
+  /// Everything the plan changes as the tip moves: reset() re-assigns it whole, so a reset plan
+  /// is a fresh one.
+  struct State {
+    std::size_t window_vertex{kNone};   ///< the vertex whose window is open
+    double window_w{0.0};               ///< m, its window half-length
+    double lambda{0.0};                 ///< 1, the blend K1 -> K2 inside the window
+    std::size_t planned_vertex{kNone};  ///< the vertex ahead
+    double planned_w{0.0};              ///< m, its planned window half-length
+    std::size_t handled_vertex{0};      ///< the last vertex turned through (0: the start)
+  };
+  /// The plan's state (tests compare a reset plan with a fresh one).
+  const State& state() const { return state_; }
+
  private:
   const Path* path_;
-  std::size_t window_vertex_{kNone};
-  double window_w_{0.0};
-  double lambda_{0.0};
-  std::size_t planned_vertex_{kNone};  // the vertex ahead and its planned window half-length
-  double planned_w_{0.0};
-  std::size_t handled_vertex_{0};  // the last vertex turned through (0: the start)
+  State state_{};
   void open(std::size_t j, double w);
 };
 

@@ -58,6 +58,20 @@ class InsertionLaw {
   /// made for, the uniform velocity scale the joint mapping applied, and the period (s): a law
   /// with internal state (the augmented Jacobian's lambda) integrates it here.
   virtual void advance(const Eigen::Vector3d& /*v_t_W*/, double /*scale*/, double /*dt*/) {}
+  /// 1/s, the path follower's return-to-path gain beta (v_t = alpha K + beta d) that this law
+  /// asks for, from the configuration it runs with: config.beta unless the law has its own.
+  virtual double returnGain(const ControllerConfig& config) const { return config.beta; }
+  /// True when, in report mode (no command limits), the law gives its whole flange twist itself
+  /// through reportTwist() instead of tau_f + T_W v_t: the form of a law that is not linear in
+  /// v_t, such as the paper's eq (34) with its unblended insertion task.
+  virtual bool hasReportTwist() const { return false; }
+  /// Report mode, when hasReportTwist(): the flange twist tau_E for the tip velocity v_t_E (m/s,
+  /// flange frame; null in the done phase, where the tip does not move) and the step's status.
+  virtual void reportTwist(const InsertionGeometry& /*geometry*/, const Eigen::Vector3d* /*v_t_E*/,
+                           Twist& tau_E, InsertionStatus& status) {
+    tau_E.setZero();
+    status = InsertionStatus::NonFinite;
+  }
 };
 
 /// Returns the shipped law that config.method names.

@@ -31,6 +31,10 @@ struct TimeseriesRow {
   int status{0};                      ///< controller status code (see docs/controller.md)
   double speed_scale{1.0};            ///< 1, time scale sigma of the secondary task
   bool limited{false};                ///< the safety net changed the command this step
+  // the controller's own view (belief): what it measured against the incision it targets
+  double belief_rcm_error_m{0.0};     ///< m, its incision estimate to the axis from its joints
+  double belief_path_error_m{0.0};    ///< m, its path projection's distance (NaN in approach)
+  Eigen::Vector3d belief_p_WR{Eigen::Vector3d::Zero()};  ///< m, world: its incision estimate
 };
 
 /// Writes "<dir>/timeseries.csv" through an AtomicFile: the file gets its final name on

@@ -1,0 +1,99 @@
+#include "rcmsim/run/simulation_setup.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "rcmsim/control/control_stack.hpp"
+#include "rcmsim/scenario/scenario_error.hpp"
+#include "rcmsim/sim/world_loader.hpp"
+
+namespace rcmsim::run {
+
+control::ControllerConfig controllerConfigFor(const scenario::Scenario& s, const RobotSetup& robot) {
+  control::ControllerConfig c;
+  c.lambda = s.control.lambda;
+  c.approach_gain = s.control.approach_gain;
+  c.entry_alignment_gain = s.control.entry_alignment_gain;
+  c.beta = s.control.beta;
+  c.v_tissue = s.control.v_tissue;
+  c.approach_tolerance = s.control.approach_tolerance;
+  c.null_space = s.control.nullspace == scenario::NullspaceMethod::kSvd
+                     ? control::NullSpaceMethod::Svd
+                     : control::NullSpaceMethod::Analytic;
+  c.dls_max_damping = s.control.damping;
+  c.joint_limit_gain = s.control.joint_limit_gain;
+  c.limit_mode = s.control.limits == scenario::LimitsMode::kEnforce ? control::LimitMode::Enforce
+                                                                    : control::LimitMode::Report;
+  c.limits = control::commandLimitsFor(robot.arm, robot.acceleration_limits, robot.jerk_limits);
+  c.period = s.control.period;
+  c.max_tip_speed = s.control.max_tip_speed;
+  c.max_tool_angular_speed = s.control.max_tool_angular_speed;
+  c.corner_tolerance = s.control.corner_tolerance;
+  switch (s.control.method) {
+    case scenario::ControlMethodKind::kTaskPriority: c.method = control::ControlMethod::TaskPriority; break;
+    case scenario::ControlMethodKind::kAugmentedJacobian:
+      c.method = control::ControlMethod::AugmentedJacobian;
+      break;
+    case scenario::ControlMethodKind::kWeighted: c.method = control::ControlMethod::Weighted; break;
+  }
+  c.augmented.k_task = s.control.augmentedKTask();
+  c.augmented.k_rcm = s.control.augmentedKRcm();
+  c.augmented.damping = s.control.augmented_damping;
+  c.weighted.w_rcm = s.control.weighted_w_rcm;
+  c.weighted.w_path = s.control.weighted_w_path;
+  c.weighted.damping = s.control.weighted_damping;
+  return c;
+}
+
+sim::WorldConfig worldConfigFor(const scenario::Scenario& s, const RobotSetup& robot) {
+  sim::WorldConfig w;
+  w.timestep = s.physics.timestep;
+  w.tool_length = s.tool.length;
+  w.tool_radius = s.tool.radius;
+  w.incision_W = s.trocar.position;
+  w.tissue_normal_W = s.trocar.normal;
+  w.trocar_stiffness = s.trocar.stiffness;
+  w.trocar_damping = s.trocar.damping;
+  w.trocar_normal_stiffness = s.trocar.normalStiffness();
+  w.trocar_normal_damping = s.trocar.normalDamping();
+  w.trocar_clearance = s.trocar.clearance;
+  w.q_initial = robot.initial_q;
+  w.arm_assets = robot.mjcf.assets;
+  w.arm_bodies = robot.mjcf.bodies;
+  w.arm_actuators = robot.mjcf.actuators;
+  return w;
+}
+
+sim::MjModelPtr loadScenarioWorld(const std::string& template_path, const scenario::Scenario& s,
+                                  const RobotSetup& robot) {
+  try {
+    return sim::loadWorld(template_path, worldConfigFor(s, robot));
+  } catch (const sim::WorldError& e) {
+    // a mesh MuJoCo cannot compile (degenerate, too small a volume, ...) must not end the run
+    if (robot.mjcf.assets.empty() || std::string(e.what()).find("mesh") == std::string::npos) throw;
+    RobotSetup fallback = robot;
+    useMeshStandIns(fallback);
+    std::fprintf(stderr, "rcmsim: warning: %s; every mesh of the arm is replaced by a capsule\n", e.what());
+    return sim::loadWorld(template_path, worldConfigFor(s, fallback));
+  }
+}
+
+std::unique_ptr<control::Controller> makeController(const ControllerContext& c) {
+  return std::make_unique<control::ControlStack>(c.arm, c.tool, c.path, c.p_WR, c.config);
+}
+
+void checkStepBudget(const scenario::Scenario& s, std::optional<double> max_sim_time,
+                     long long max_steps) {
+  const double t_end = max_sim_time ? std::min(*max_sim_time, s.duration) : s.duration;
+  const double steps = std::floor(t_end / s.control.period + 1e-9) + 1.0;
+  if (steps > static_cast<double>(max_steps)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%.6g s at control.period %.6g s is %.4g control steps, over the budget of %lld "
+                  "(rcmsim run --max-steps N raises it)",
+                  t_end, s.control.period, steps, max_steps);
+    throw scenario::ScenarioError(s.source, "duration", buf);
+  }
+}
+
+}  // namespace rcmsim::run

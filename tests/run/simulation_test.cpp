@@ -1,0 +1,225 @@
+// run::Simulation, stepped by hand: the same run as the Runner, belief and truth kept apart,
+// outside commands scored like the built-in controller's, and its contract (errors, seeds).
+#include "rcmsim/run/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "rcmsim/control/control_stack.hpp"
+#include "rcmsim/scenario/scenario_loader.hpp"
+#include "simulation_support.hpp"
+
+namespace rcmsim::run {
+namespace {
+
+scenario::Scenario load(const std::string& name, const std::vector<scenario::ParamOverride>& params = {}) {
+  return scenario::loadScenario(std::string(RCMSIM_SCENARIO_DIR) + "/" + name, params);
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Simulation, SteppedByHandItIsTheRunnersRun) {
+  const scenario::Scenario s = load("default.yaml");
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rcmsim_simulation_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.max_sim_time = 11.0;  // into the insertion
+  const RunMetrics by_runner = Runner(s, RCMSIM_MODEL_DIR).run(opt);
+  const std::string file = readFile((dir / "timeseries.csv").string());
+  std::filesystem::remove_all(dir);
+
+  Simulation sim(s, RCMSIM_MODEL_DIR);
+  sim.setMaxSimTime(11.0);
+  const test::Episode e = test::runEpisode(sim);
+  EXPECT_TRUE(by_runner.reached_insertion);
+  EXPECT_EQ(e.metrics, test::metricsWithoutWallTimes(by_runner));
+  EXPECT_EQ(TimeseriesWriter::header(7) + "\n" + e.csv, file);
+  EXPECT_DOUBLE_EQ(sim.time(), 11.0);
+  EXPECT_THROW(sim.step(), std::logic_error);  // done: reset() first
+}
+
+TEST(Simulation, BeliefIsWhatTheControllerSawTruthIsTheWorld) {
+  // breathing.yaml: the incision moves and the controller tracks it (incision_estimate:
+  // measured); the controller's RCM error is to its estimate, the truth's to the real point
+  const scenario::Scenario s =
+      load("breathing.yaml", {{"sensing.trocar_noise_std", "2e-5"}, {"sensing.trocar_delay", "0.005"}});
+  Simulation sim(s, RCMSIM_MODEL_DIR);
+  sim.setMaxSimTime(14.0);
+  int apart = 0, steps = 0;
+  double largest_gap = 0.0;
+  while (!sim.done()) {
+    ASSERT_TRUE(sim.step());
+    const StepSample& x = sim.sample();
+    ++steps;
+    const control::ControlStepResult& c = *x.belief.control;
+    // the estimate the controller targets, and its error against the true point
+    EXPECT_EQ(x.belief.p_WR, sim.controller().incisionPoint());
+    EXPECT_EQ(x.truth.incision_estimate_error_m, (x.belief.p_WR - x.truth.p_WR).norm());
+    if (c.rcm_error_m != x.truth.rcm_error_m) ++apart;
+    largest_gap = std::max(largest_gap, (x.belief.p_WR - x.truth.p_WR).norm());
+  }
+  EXPECT_EQ(apart, steps);  // never the same number
+  EXPECT_GT(largest_gap, 1e-5);
+  EXPECT_LT(largest_gap, 5e-3);
+}
+
+TEST(Simulation, WithoutDisturbancesTheBeliefIsTheTruth) {
+  Simulation sim(load("default.yaml"), RCMSIM_MODEL_DIR);
+  sim.setMaxSimTime(10.5);
+  while (!sim.done()) {
+    ASSERT_TRUE(sim.step());
+    const StepSample& x = sim.sample();
+    EXPECT_EQ(x.truth.rcm_error_m, x.belief.control->rcm_error_m);
+    EXPECT_EQ(x.truth.p_WT, x.belief.control->p_WT);
+    EXPECT_EQ(*x.truth.q, *x.belief.q);
+    EXPECT_EQ(x.truth.incision_estimate_error_m, 0.0);
+  }
+}
+
+TEST(Simulation, TheSeedIsTheNoisesAndOnlyTheNoises) {
+  const scenario::Scenario s = load("default.yaml", {{"sensing.joint_noise_std", "1e-5"}});
+  Simulation sim(s, RCMSIM_MODEL_DIR);
+  sim.setMaxSimTime(10.3);
+  const test::Episode a = test::runEpisode(sim);
+  sim.reset(s.seed);
+  const test::Episode b = test::runEpisode(sim);
+  sim.reset(s.seed + 1);
+  const test::Episode c = test::runEpisode(sim);
+  EXPECT_TRUE(a.csv == b.csv);
+  EXPECT_EQ(a.metrics, b.metrics);
+  EXPECT_FALSE(a.csv == c.csv);
+  EXPECT_EQ(c.m.seed, s.seed + 1);
+}
+
+// steps `sim` with outside commands that a second, shipped controller computes from each
+// observation: what a Python controller does
+test::Episode runOutside(Simulation& sim, control::Controller& mine) {
+  test::Episode e;
+  control::ControlStepResult out;
+  while (!sim.done()) {
+    const Observation& obs = sim.observation();
+    if (sim.done()) break;
+    mine.step(*obs.q, out);
+    if (sim.step(out.qd_cmd)) test::appendRow(sim, e.csv);
+  }
+  e.m = sim.result();
+  e.metrics = test::metricsWithoutWallTimes(e.m);
+  return e;
+}
+
+TEST(Simulation, AnOutsideCommandIsScoredLikeTheBuiltInControllers) {
+  // the shipped controller's commands given from outside: the same run, metric for metric,
+  // in both limit modes (the safety net leaves an admissible command as it is)
+  for (const char* limits : {"enforce", "report"}) {
+    SCOPED_TRACE(limits);
+    const scenario::Scenario s = load("default.yaml", {{"control.limits", limits}});
+    Simulation inside(s, RCMSIM_MODEL_DIR);
+    inside.setMaxSimTime(12.0);
+    const test::Episode a = test::runEpisode(inside);
+    Simulation outside(s, RCMSIM_MODEL_DIR);
+    outside.setMaxSimTime(12.0);
+    const control::ControlStack& shipped = dynamic_cast<const control::ControlStack&>(inside.controller());
+    control::ControlStack mine(shipped.arm(), shipped.tool(), shipped.path(),
+                               shipped.nominalIncisionPoint(), shipped.config());
+    const test::Episode b = runOutside(outside, mine);
+    EXPECT_EQ(b.m.controller, "external");
+    EXPECT_EQ(b.m.control_steps, a.m.control_steps);
+    EXPECT_TRUE(b.m.reached_insertion);
+    EXPECT_EQ(b.m.approach_duration_s, a.m.approach_duration_s);
+    EXPECT_EQ(b.m.rcm_error_m.max(), a.m.rcm_error_m.max());
+    EXPECT_EQ(b.m.rcm_error_m.rms(), a.m.rcm_error_m.rms());
+    EXPECT_EQ(b.m.path_error_m.max(), a.m.path_error_m.max());
+    EXPECT_EQ(b.m.trocar_force_n.max(), a.m.trocar_force_n.max());
+    EXPECT_EQ(b.m.max_jerk_ratio, a.m.max_jerk_ratio);
+    EXPECT_EQ(b.m.limited_steps, 0);
+  }
+}
+
+TEST(Simulation, AnOutsideCommandPassesTheScenariosCommandLimits) {
+  // 1 rad/s on every joint from rest: enforce brings it within the limits (the safety net
+  // counts its steps), report passes it on and the ratios say how far over it is
+  for (const char* limits : {"enforce", "report"}) {
+    SCOPED_TRACE(limits);
+    Simulation sim(load("default.yaml", {{"control.limits", limits}}), RCMSIM_MODEL_DIR);
+    sim.setMaxSimTime(0.2);
+    const control::JointVector qd = control::JointVector::Constant(7, 1.0);
+    while (!sim.done()) sim.step(qd);
+    const RunMetrics m = sim.result();
+    if (std::string(limits) == "enforce") {
+      EXPECT_GT(m.limited_steps, 10);
+      EXPECT_TRUE(m.admissible());
+      EXPECT_LE(m.max_jerk_ratio, 1.0 + 1e-9);
+    } else {
+      EXPECT_EQ(m.limited_steps, 0);
+      EXPECT_GT(m.max_acceleration_ratio, 10.0);
+    }
+  }
+}
+
+TEST(Simulation, ANonFiniteOutsideCommandEndsTheRunBeforeThePlantSeesIt) {
+  Simulation sim(load("default.yaml"), RCMSIM_MODEL_DIR);
+  control::JointVector qd = control::JointVector::Zero(7);
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(sim.step(qd));
+  qd[2] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(sim.step(qd));
+  EXPECT_TRUE(sim.done());
+  const RunMetrics m = sim.result();
+  EXPECT_EQ(m.abort_reason, "controller external: non-finite command at t = 0.050 s");
+  EXPECT_FALSE(m.completed);
+  EXPECT_EQ(sim.sample().k, 49);  // the last sample is the last admitted step
+}
+
+TEST(Simulation, ItsContractIsCheckedWithClearErrors) {
+  Simulation sim(load("default.yaml"), RCMSIM_MODEL_DIR);
+  EXPECT_FALSE(sim.hasSample());
+  EXPECT_THROW(sim.step(control::JointVector::Zero(6)), std::invalid_argument);
+  ASSERT_TRUE(sim.step());
+  EXPECT_THROW(sim.step(control::JointVector::Zero(7)), std::logic_error);  // not in one episode
+  sim.reset();
+  ASSERT_TRUE(sim.step(control::JointVector::Zero(7)));
+  EXPECT_THROW(sim.step(), std::logic_error);
+  sim.abort("closed");
+  EXPECT_TRUE(sim.done());
+  EXPECT_EQ(sim.result().abort_reason, "closed");
+  EXPECT_THROW(sim.observation(), std::logic_error);
+  sim.reset();
+  EXPECT_FALSE(sim.done());
+  EXPECT_EQ(sim.result().abort_reason, "");
+}
+
+TEST(Simulation, AWatchdogTripIsFollowedByAControlledStopOfRecordedSteps) {
+  Simulation sim(load("default.yaml", {{"watchdog.rcm_error_limit", "2e-6"}}), RCMSIM_MODEL_DIR);
+  long long stop_samples = 0;
+  double last_speed = 1.0;
+  while (!sim.done()) {
+    if (!sim.step()) break;
+    if (sim.sample().stopping) {
+      ++stop_samples;
+      last_speed = sim.sample().belief.control->qd_cmd.norm();
+    }
+  }
+  const RunMetrics m = sim.result();
+  EXPECT_FALSE(m.completed);
+  EXPECT_EQ(m.abort_reason.rfind("watchdog: RCM error", 0), 0u) << m.abort_reason;
+  EXPECT_GT(stop_samples, 0);
+  EXPECT_EQ(stop_samples, m.stop_steps);
+  EXPECT_EQ(last_speed, 0.0);
+  EXPECT_TRUE(m.admissible());
+}
+
+}  // namespace
+}  // namespace rcmsim::run
