@@ -18,76 +18,134 @@
 namespace rcmsim::app {
 namespace {
 
-const char* kHelp = R"(rcmsim: simulation testbed for remote-centre-of-motion (RCM) control.
+// every command: its name, its synopsis and description in --help, and its handler; the help,
+// `rcmsim COMMAND --help`, the dispatch and the unknown-command message all come from here
+struct CommandSpec {
+  const char* name;
+  const char* synopsis;     // the usage lines
+  const char* description;  // what it does, writes and exits with
+  int (*handler)(const Args&);
+};
 
-Usage:
-  rcmsim run SCENARIO.yaml [--out DIR] [--quiet] [--video] [--no-plots]
-                           [--param KEY=VALUE]... [--max-time SECONDS] [--max-steps N]
-      Runs a scenario. Writes DIR/metrics.json, DIR/timeseries.csv, DIR/errors.png,
-      DIR/path.png and, with --video (or output.video: true), DIR/video.mp4.
-      DIR defaults to runs/<scenario name>/. --max-time stops the run early (s). A run of
-      more than 10^8 control steps is refused unless --max-steps N allows it. Ctrl-C (SIGINT)
-      or SIGTERM ends the run at the next step with every output closed (exit 130 / 143).
-  rcmsim validate SCENARIO.yaml [--param KEY=VALUE]... [--max-steps N]
-      Checks a scenario (keys, types, ranges, path, joint limits, reach) without running it.
-  rcmsim render SCENARIO.yaml --at SECONDS --out FRAME.png [--param KEY=VALUE]...
-      Runs the scenario up to sim time SECONDS and renders that one frame.
-  rcmsim sweep SCENARIO.yaml --param KEY=SPEC... --out DIR [--jobs N] [--shard I/N]
-                             [--set KEY=VALUE]... [--quiet] [--no-plots] [--resume DIR]
-      Runs a parameter grid; SPEC is START:STOP:N, START:STOP:Nlog or A,B,C. Writes
-      DIR/sweep.csv; with exactly 2 axes (and no --shard) also DIR/heatmap_path_error_std_m.png
-      and DIR/heatmap_rcm_error_max_m.png (errors in um). Point i runs in shard (i mod N)+1.
-      Exits 4 when any point failed, naming the first. Interrupted (exit 130 / 143), it keeps
-      the finished rows in DIR/sweep.partial.csv; the same command with --resume DIR runs
-      only the missing points.
-  rcmsim sweep-merge --out FILE.csv SHARD.csv|SHARD_DIR...
-      Joins the CSVs of sweep shards (or their --out folders) into the file a single sweep
-      would have written.
-  rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png [--x KEY --y KEY] [--log|--linear]
-                              [--width PX --height PX]
-      Draws one sweep.csv column as a heatmap over two swept keys (default: the two axes);
-      *_m columns in um, failed points grey, log colours when values span >= 100x.
-  rcmsim compare SCENARIO.yaml --out DIR [--methods M1,M2,...] [--param KEY=VALUE]...
-                                [--jobs N] [--max-time SECONDS] [--no-plots] [--no-expect] [--quiet]
-      Runs the scenario once per controller method (default: task_priority,augmented_jacobian,
-      weighted; docs/controllers.md), in parallel. Writes DIR/<method>/ (as `run` does),
-      DIR/compare.csv (one row per method: metrics and exit status), DIR/compare.md (the same
-      as a table) and DIR/compare_errors.png (RCM and path errors of every method over the
-      insertion). --no-expect skips the scenario's `expect` thresholds (they are usually set
-      for one method). Exits 4 when any method's run failed (aborted or missed an `expect`),
-      naming the first.
-  rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]
-                      [--jobs N]
-      Runs every scenario under the files or folders (*.yaml) as a regression suite: a case
-      passes when its run completes, meets its `expect` and, with --baseline, none of RCM
-      max/RMS, path RMS, RCM drift slope/ratio, force max grew beyond the tolerance over
-      DIR/<name>/metrics.json. Prints a table; --junit writes a JUnit XML report. Outputs go to
-      --out (default runs/test/<name>/). Exit 0 when every case passed, else the worst case's.
-  rcmsim baseline PATH... --out DIR [--jobs N]
-      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline.
-  rcmsim info [SCENARIO.yaml] [--param KEY=VALUE]... [--world]
-      Prints the scenario's arm: the chain from base to tip link (joints, types, limits,
-      servo gains), the tool mount, the reach and the start configuration (robot.initial_q,
-      or the one auto found), and the URDF's warnings; --world adds the world summary.
-      Without SCENARIO: a summary of the default simulated world.
-  rcmsim export-mjcf SCENARIO.yaml --out WORLD.xml [--param KEY=VALUE]...
-      Writes the MuJoCo world the scenario runs (arm generated from robot.urdf, scene, trocar)
-      as one MJCF file with meshes by absolute path, checked to compile first.
-  rcmsim --help | --version
+const CommandSpec kCommands[] = {
+    {"run",
+     "  rcmsim run SCENARIO.yaml [--out DIR] [--quiet] [--video] [--no-plots]\n"
+     "                           [--param KEY=VALUE]... [--max-time SECONDS] [--max-steps N]\n",
+     "      Runs a scenario. Writes DIR/metrics.json, DIR/timeseries.csv, DIR/errors.png,\n"
+     "      DIR/path.png and, with --video (or output.video: true), DIR/video.mp4.\n"
+     "      DIR defaults to runs/<scenario name>/. --max-time stops the run early (s). A run of\n"
+     "      more than 10^8 control steps is refused unless --max-steps N allows it. Ctrl-C (SIGINT)\n"
+     "      or SIGTERM ends the run at the next step with every output closed (exit 130 / 143).\n",
+     runCommand},
+    {"validate",
+     "  rcmsim validate SCENARIO.yaml [--param KEY=VALUE]... [--max-steps N]\n",
+     "      Checks a scenario (keys, types, ranges, path, joint limits, reach) without running it.\n",
+     validateCommand},
+    {"render",
+     "  rcmsim render SCENARIO.yaml --at SECONDS --out FRAME.png [--param KEY=VALUE]...\n",
+     "      Runs the scenario up to sim time SECONDS and renders that one frame.\n",
+     renderCommand},
+    {"sweep",
+     "  rcmsim sweep SCENARIO.yaml --param KEY=SPEC... --out DIR [--jobs N] [--shard I/N]\n"
+     "                             [--set KEY=VALUE]... [--quiet] [--no-plots] [--resume DIR]\n",
+     "      Runs a parameter grid; SPEC is START:STOP:N, START:STOP:Nlog or A,B,C. Writes\n"
+     "      DIR/sweep.csv; with exactly 2 axes (and no --shard) also DIR/heatmap_path_error_std_m.png\n"
+     "      and DIR/heatmap_rcm_error_max_m.png (errors in um). Point i runs in shard (i mod N)+1.\n"
+     "      Exits 4 when any point failed, naming the first. Interrupted (exit 130 / 143), it keeps\n"
+     "      the finished rows in DIR/sweep.partial.csv; the same command with --resume DIR runs\n"
+     "      only the missing points.\n",
+     sweepCommand},
+    {"sweep-merge",
+     "  rcmsim sweep-merge --out FILE.csv SHARD.csv|SHARD_DIR...\n",
+     "      Joins the CSVs of sweep shards (or their --out folders) into the file a single sweep\n"
+     "      would have written.\n",
+     sweepMergeCommand},
+    {"sweep-plot",
+     "  rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png [--x KEY --y KEY] [--log|--linear]\n"
+     "                              [--width PX --height PX]\n",
+     "      Draws one sweep.csv column as a heatmap over two swept keys (default: the two axes);\n"
+     "      *_m columns in um, failed points grey, log colours when values span >= 100x.\n",
+     sweepPlotCommand},
+    {"compare",
+     "  rcmsim compare SCENARIO.yaml --out DIR [--methods M1,M2,...] [--param KEY=VALUE]...\n"
+     "                                [--jobs N] [--max-time SECONDS] [--no-plots] [--no-expect] [--quiet]\n",
+     "      Runs the scenario once per controller method (default: task_priority,augmented_jacobian,\n"
+     "      weighted; docs/controllers.md), in parallel. Writes DIR/<method>/ (as `run` does),\n"
+     "      DIR/compare.csv (one row per method: metrics and exit status), DIR/compare.md (the same\n"
+     "      as a table) and DIR/compare_errors.png (RCM and path errors of every method over the\n"
+     "      insertion). --no-expect skips the scenario's `expect` thresholds (they are usually set\n"
+     "      for one method). Exits 4 when any method's run failed (aborted or missed an `expect`),\n"
+     "      naming the first.\n",
+     compareCommand},
+    {"test",
+     "  rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]\n"
+     "                      [--jobs N]\n",
+     "      Runs every scenario under the files or folders (*.yaml) as a regression suite: a case\n"
+     "      passes when its run completes, meets its `expect` and, with --baseline, none of RCM\n"
+     "      max/RMS, path RMS, RCM drift slope/ratio, force max grew beyond the tolerance over\n"
+     "      DIR/<name>/metrics.json. Prints a table; --junit writes a JUnit XML report. Outputs go to\n"
+     "      --out (default runs/test/<name>/). Exit 0 when every case passed, else the worst case's.\n",
+     testCommand},
+    {"baseline",
+     "  rcmsim baseline PATH... --out DIR [--jobs N]\n",
+     "      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline.\n",
+     baselineCommand},
+    {"info",
+     "  rcmsim info [SCENARIO.yaml] [--param KEY=VALUE]... [--world]\n",
+     "      Prints the scenario's arm: the chain from base to tip link (joints, types, limits,\n"
+     "      servo gains), the tool mount, the reach and the start configuration (robot.initial_q,\n"
+     "      or the one auto found), and the URDF's warnings; --world adds the world summary.\n"
+     "      Without SCENARIO: a summary of the default simulated world.\n",
+     infoCommand},
+    {"export-mjcf",
+     "  rcmsim export-mjcf SCENARIO.yaml --out WORLD.xml [--param KEY=VALUE]...\n",
+     "      Writes the MuJoCo world the scenario runs (arm generated from robot.urdf, scene, trocar)\n"
+     "      as one MJCF file with meshes by absolute path, checked to compile first.\n",
+     exportMjcfCommand},
+};
 
-Exit status:
-  0 success (and every `expect` threshold passed)
-  1 bad command line (unknown option, a malformed --param, SPEC, --shard or --max-time)
-  2 bad input (scenario, model, output settings, an input file that is not a regular file or is
-    over 64 MiB, a run over its step budget or a video over its size): nothing was written
-  3 the run aborted (watchdog, MuJoCo warning, non-finite state, a video encoder that failed):
-    partial outputs, marked incomplete
-  4 the run completed but an `expect` threshold failed (sweep, compare, test: a point, method or
-    case failed)
-  130, 143 interrupted by SIGINT, SIGTERM: the outputs so far, closed, marked incomplete
+const char* kHelpHead = "rcmsim: simulation testbed for remote-centre-of-motion (RCM) control.\n\nUsage:\n";
+const char* kHelpTail = "  rcmsim --help | --version | COMMAND --help\n\n";
+const char* kExitStatus =
+     "Exit status:\n"
+     "  0 success (and every `expect` threshold passed)\n"
+     "  1 bad command line (unknown option, a malformed --param, SPEC, --shard or --max-time)\n"
+     "  2 bad input (scenario, model, output settings, an input file that is not a regular file or is\n"
+     "    over 64 MiB, a run over its step budget or a video over its size): nothing was written\n"
+     "  3 the run aborted (watchdog, MuJoCo warning, non-finite state, a video encoder that failed):\n"
+     "    partial outputs, marked incomplete\n"
+     "  4 the run completed but an `expect` threshold failed (sweep, compare, test: a point, method or\n"
+     "    case failed)\n"
+     "  130, 143 interrupted by SIGINT, SIGTERM: the outputs so far, closed, marked incomplete\n"
+     "\n"
+     "Units are SI throughout (m, rad, s, N). Documentation: README.md and docs/ in the source tree.\n";
 
-Units are SI throughout (m, rad, s, N). Documentation: README.md and docs/ in the source tree.
-)";
+std::string helpText() {
+  std::string h = kHelpHead;
+  for (const CommandSpec& c : kCommands) h += std::string(c.synopsis) + c.description;
+  return h + kHelpTail + kExitStatus;
+}
+
+std::string commandHelp(const CommandSpec& c) {
+  return std::string("Usage:\n") + c.synopsis + c.description + "\n" + kExitStatus;
+}
+
+const CommandSpec* findCommand(const std::string& name) {
+  for (const CommandSpec& c : kCommands) {
+    if (name == c.name) return &c;
+  }
+  return nullptr;
+}
+
+std::string commandList() {
+  std::string list;
+  const std::size_t n = sizeof kCommands / sizeof kCommands[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    list += (i == 0 ? "" : (i + 1 == n ? " or " : ", "));
+    list += kCommands[i].name;
+  }
+  return list;
+}
 
 }  // namespace
 
@@ -106,38 +164,31 @@ int failBeforeRun(const std::exception& e) {
 int runCommandLine(int argc, char** argv) {
   try {
     if (argc < 2) {
-      std::fputs(kHelp, stderr);
+      std::fputs(helpText().c_str(), stderr);
       return run::toInt(run::ExitCode::kUsage);
     }
     const std::string cmd = argv[1];
     Args args(argv + 2, argv + argc);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::fputs(kHelp, stdout);
+      std::fputs(helpText().c_str(), stdout);
       return 0;
     }
     if (cmd == "--version") {
       std::printf("rcmsim %s\n", RCMSIM_VERSION);
       return 0;
     }
+    const CommandSpec* c = findCommand(cmd);
+    if (c == nullptr) {
+      printError("unknown command '" + cmd + "' (expected " + commandList() + "; see --help)");
+      return run::toInt(run::ExitCode::kUsage);
+    }
     for (const auto& a : args) {
       if (a == "--help" || a == "-h") {
-        std::fputs(kHelp, stdout);
+        std::fputs(commandHelp(*c).c_str(), stdout);
         return 0;
       }
     }
-    if (cmd == "run") return runCommand(args);
-    if (cmd == "validate") return validateCommand(args);
-    if (cmd == "render") return renderCommand(args);
-    if (cmd == "info") return infoCommand(args);
-    if (cmd == "export-mjcf") return exportMjcfCommand(args);
-    if (cmd == "sweep") return sweepCommand(args);
-    if (cmd == "sweep-merge") return sweepMergeCommand(args);
-    if (cmd == "sweep-plot") return sweepPlotCommand(args);
-    if (cmd == "test") return testCommand(args);
-    if (cmd == "compare") return compareCommand(args);
-    if (cmd == "baseline") return baselineCommand(args);
-    printError("unknown command '" + cmd + "' (expected run, validate, render, sweep, sweep-merge, sweep-plot, compare, test, baseline, info, export-mjcf; see --help)");
-    return run::toInt(run::ExitCode::kUsage);
+    return c->handler(args);
   } catch (const std::exception& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kAborted);

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "rcmsim/app/arg_parser.hpp"
@@ -23,7 +24,10 @@
 #include "rcmsim/app/sweep_grid.hpp"
 #include "rcmsim/plot/run_figures.hpp"
 #include "rcmsim/run/atomic_file.hpp"
+#include "rcmsim/app/run_folder.hpp"
 #include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/run/metric_columns.hpp"
+#include "rcmsim/run/run_outcome.hpp"
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/scenario/path_points.hpp"
 
@@ -90,11 +94,10 @@ std::vector<std::string> rowFields(const MethodRun& r) {
   f.push_back(ins ? num(m.approach_duration_s) : "");
   f.push_back(ins ? num(m.insertion_duration_s) : "");
   f.push_back(num(m.path_progress));
-  f.push_back(ins ? num(m.rcm_error_m.max()) : "");
-  f.push_back(ins ? num(m.rcm_error_m.rms()) : "");
-  f.push_back(ins ? num(m.path_error_m.rms()) : "");
-  f.push_back(ins ? num(m.path_error_m.max()) : "");
-  f.push_back(ins && m.has_trocar ? num(m.trocar_force_n.max()) : "");
+  for (const char* c : {"rcm_error_max_m", "rcm_error_rms_m", "path_error_rms_m", "path_error_max_m",
+                        "trocar_force_max_n"}) {
+    f.push_back(num(run::metricColumn(c).value(m)));
+  }
   f.push_back(m.admissible() ? "true" : "false");
   f.push_back(num(m.max_velocity_ratio));
   f.push_back(num(m.max_acceleration_ratio));
@@ -160,14 +163,9 @@ std::string compareMarkdown(const std::string& scenario_path, const std::vector<
 }
 
 void statusOf(MethodRun& r) {
-  const run::RunMetrics& m = r.metrics;
-  if (!m.completed) {
-    r.status = run::toInt(run::ExitCode::kAborted);
-    r.reason = m.abort_reason;
-  } else if (!m.expect_failures.empty()) {
-    r.status = run::toInt(run::ExitCode::kExpectFailed);
-    for (const auto& f : m.expect_failures) r.reason += (r.reason.empty() ? "expect." : "; expect.") + f;
-  }
+  const run::RunOutcome o = run::outcomeOf(r.metrics);
+  r.status = run::toInt(o.code);
+  r.reason = o.summary();
 }
 
 }  // namespace
@@ -226,17 +224,18 @@ int compareCommand(const Args& raw) {
     return failBeforeRun(e);
   }
   try {
-    fs::create_directories(out_dir);
-    for (const char* name : {"compare.csv", "compare.md", "compare_errors.png", "compare_errors.svg",
-                             "compare_errors.gp"}) {
-      fs::remove(fs::path(out_dir) / name);
+    try {
+      fs::create_directories(out_dir);
+      for (const char* name : {"compare.csv", "compare.md", "compare_errors.png",
+                               "compare_errors.svg", "compare_errors.gp"}) {
+        fs::remove(fs::path(out_dir) / name);
+      }
+    } catch (const std::exception& e) {
+      throw std::runtime_error(out_dir + ": cannot prepare the output folder (" + e.what() + ")");
     }
-    for (const auto& r : runs) {
-      fs::create_directories(fs::path(out_dir) / r.method);
-      clearOwnedOutputs((fs::path(out_dir) / r.method).string());
-    }
+    for (const auto& r : runs) RunFolder((fs::path(out_dir) / r.method).string()).prepare();
   } catch (const std::exception& e) {
-    printError(out_dir + ": cannot prepare the output folder (" + e.what() + ")");
+    printError(e.what());
     return run::toInt(run::ExitCode::kBadInput);
   }
 
@@ -278,17 +277,13 @@ int compareCommand(const Args& raw) {
 
   // each method's metrics and plots, then the side-by-side files
   try {
-    const std::vector<Eigen::Vector3d> path_W = scenario::pathPointsWorld(s0);
     std::vector<std::pair<std::string, const plot::RunSeries*>> series;
     for (const auto& r : runs) {
-      const std::string dir = (fs::path(out_dir) / r.method).string();
-      if (r.ran) run::writeFileAtomically(dir + "/metrics.json", run::metricsToJson(r.metrics));
-      if (r.plots && writeRunFigures(dir, *r.plots, path_W, s0.trocar.position,
-                                     s0.mode == scenario::Mode::kDynamic)) {
+      const RunFolder folder((fs::path(out_dir) / r.method).string());
+      if (r.plots && folder.writeFigures(*r.plots, r.runner->scenario())) {
         series.emplace_back(r.method, &r.plots->series);
       }
-      run::writeFileAtomically(dir + "/scenario.yaml", scenario::toYaml(r.runner->scenario()));
-      if (r.ran) writeRunReport(dir, r.runner->scenario(), r.metrics);
+      folder.writeResults(r.runner->scenario(), r.ran ? &r.metrics : nullptr);
     }
     run::writeFileAtomically(out_dir + "/compare.csv", compareCsv(runs));
     run::writeFileAtomically(out_dir + "/compare.md", compareMarkdown(scenario_path, runs));

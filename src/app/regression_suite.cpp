@@ -14,6 +14,8 @@
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/run/metric_columns.hpp"
+#include "rcmsim/run/run_outcome.hpp"
 #include "rcmsim/run/json_reader.hpp"
 #include "rcmsim/run/model_paths.hpp"
 #include "rcmsim/run/runner.hpp"
@@ -83,12 +85,12 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
     run::writeFileAtomically(dir + "/metrics.json", json);
     // the values compared are the ones written (17 digits: the same bits read back)
     c.values = metricValues(run::FlatJson::parse(json, dir + "/metrics.json"));
-    if (!m.completed) {
-      c.status = run::toInt(run::ExitCode::kAborted);
-      c.failures.push_back("aborted: " + m.abort_reason);
-    } else if (!m.expect_failures.empty()) {
-      c.status = run::toInt(run::ExitCode::kExpectFailed);
-      for (const auto& f : m.expect_failures) c.failures.push_back("expect " + f);
+    const run::RunOutcome o = run::outcomeOf(m);
+    c.status = run::toInt(o.code);
+    if (o.code == run::ExitCode::kAborted) {
+      c.failures.push_back("aborted: " + o.summary());
+    } else {
+      c.failures.insert(c.failures.end(), o.reasons.begin(), o.reasons.end());
     }
   } catch (const std::exception& e) {
     c.status = run::toInt(run::ExitCode::kBadInput);
@@ -146,14 +148,17 @@ std::string xmlEscape(const std::string& s) {
 }  // namespace
 
 const std::vector<SuiteMetric>& suiteMetrics() {
-  static const std::vector<SuiteMetric> m = {
-      {"insertion.rcm_error_m.max", "rcm_max", "m"},
-      {"insertion.rcm_error_m.rms", "rcm_rms", "m"},
-      {"insertion.path_error_m.rms", "path_rms", "m"},
-      {"insertion.rcm_drift.slope_m_per_s", "rcm_drift_slope", "m/s"},
-      {"insertion.rcm_drift.end_over_start", "rcm_drift_ratio", ""},
-      {"insertion.trocar_force_n.max", "force_max", "N"},
-  };
+  // from the shared metric table (run::metricColumns), as in sweep.csv and compare.csv
+  static const std::vector<SuiteMetric> m = [] {
+    std::vector<SuiteMetric> v;
+    for (const char* name : {"rcm_error_max_m", "rcm_error_rms_m", "path_error_rms_m",
+                             "rcm_drift_slope_m_per_s", "rcm_drift_end_over_start",
+                             "trocar_force_max_n"}) {
+      const run::MetricColumn& c = run::metricColumn(name);
+      v.push_back({c.json_key, c.label, c.unit});
+    }
+    return v;
+  }();
   return m;
 }
 

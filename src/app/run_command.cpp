@@ -10,6 +10,7 @@
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
 #include "rcmsim/app/plot_collector.hpp"
+#include "rcmsim/app/run_folder.hpp"
 #include "rcmsim/app/html_report.hpp"
 #include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/scenario/scenario_yaml.hpp"
@@ -21,6 +22,7 @@
 #include "rcmsim/render/video_config.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/run/run_outcome.hpp"
 #include "rcmsim/run/model_paths.hpp"
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/scenario/path_points.hpp"
@@ -117,11 +119,11 @@ int runCommand(const Args& raw) {
   const scenario::Scenario& s = runner->scenario();
   // what the URDF lacked or the model replaced (missing meshes, stand-in masses): one line each
   for (const std::string& w : runner->robot().warnings) std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
+  const RunFolder folder(out_dir);
   try {
-    fs::create_directories(out_dir);
-    clearOwnedOutputs(out_dir);
+    folder.prepare();
   } catch (const std::exception& e) {
-    printError(out_dir + ": cannot prepare the output folder (" + e.what() + ")");
+    printError(e.what());
     return run::toInt(run::ExitCode::kBadInput);
   }
 
@@ -172,16 +174,8 @@ int runCommand(const Args& raw) {
         }
       }
     }
-    // a run stopped after a step or two has nothing to plot: its metrics are still written
-    if (collector && writeRunFigures(out_dir, *collector, path_W, s.trocar.position,
-                                     s.mode == scenario::Mode::kDynamic)) {
-    } else if (collector) {
-      std::fprintf(stderr, "rcmsim: warning: %s: the run ended after one step: no plots\n",
-                   out_dir.c_str());
-    }
-    run::writeFileAtomically(out_dir + "/metrics.json", run::metricsToJson(m));
-    run::writeFileAtomically(out_dir + "/scenario.yaml", scenario::toYaml(s));
-    writeRunReport(out_dir, s, m);
+    if (collector) folder.writeFigures(*collector, s);
+    folder.writeResults(s, &m);
   } catch (const std::exception& e) {
     if (recorder) {
       try {
@@ -200,15 +194,13 @@ int runCommand(const Args& raw) {
                ": metrics.json and timeseries.csv hold the run up to then");
     return interruptExitCode();
   }
-  if (!m.completed) {
-    printError("run aborted: " + m.abort_reason);
-    return run::toInt(run::ExitCode::kAborted);
+  const run::RunOutcome outcome = run::outcomeOf(m);
+  if (outcome.code == run::ExitCode::kAborted) {
+    printError("run aborted: " + outcome.summary());
+  } else {
+    for (const auto& r : outcome.reasons) printError(scenario_path + ": " + r);
   }
-  if (!m.expect_failures.empty()) {
-    for (const auto& f : m.expect_failures) printError(scenario_path + ": expect." + f);
-    return run::toInt(run::ExitCode::kExpectFailed);
-  }
-  return 0;
+  return run::toInt(outcome.code);
 }
 
 int validateCommand(const Args& raw) {

@@ -22,6 +22,8 @@
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
 #include "rcmsim/run/model_paths.hpp"
+#include "rcmsim/run/metric_columns.hpp"
+#include "rcmsim/run/run_outcome.hpp"
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 #include "rcmsim/sim/world_loader.hpp"
@@ -29,12 +31,17 @@
 namespace rcmsim::app {
 namespace {
 
-const char* kMetricColumns =
-    "status,reason,completed,end_reason,reached_insertion,sim_time_s,control_steps,approach_duration_s,path_progress,"
-    "rcm_error_max_m,rcm_error_rms_m,rcm_error_mean_m,rcm_error_std_m,"
-    "path_error_max_m,path_error_rms_m,path_error_mean_m,path_error_std_m,"
-    "trocar_force_max_n,trocar_force_rms_n,trocar_displacement_max_m,"
-    "rcm_error_trocar_max_m,incision_estimate_error_max_m";
+// the insertion's statistics of a point, from the shared metric table (run::metricColumns)
+constexpr std::size_t kStatColumns = 13;  // rcm (4), path (4), trocar (3), trocar rcm, estimate
+const char* kRunColumns =
+    "status,reason,completed,end_reason,reached_insertion,sim_time_s,control_steps,"
+    "approach_duration_s,path_progress";
+
+std::string metricHeader() {
+  std::string h = kRunColumns;
+  for (std::size_t i = 0; i < kStatColumns; ++i) h += std::string(",") + run::metricColumns()[i].name;
+  return h;
+}
 
 std::string num(double x) { return std::isfinite(x) ? formatDouble(x) : std::string(); }
 
@@ -91,13 +98,9 @@ std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions&
     ro.stop = opt.stop;
     m = runner.run(ro);
     ran = true;
-    if (!m.completed) {
-      status = run::toInt(run::ExitCode::kAborted);
-      reason = m.abort_reason;
-    } else if (!m.expect_failures.empty()) {
-      status = run::toInt(run::ExitCode::kExpectFailed);
-      for (const auto& f : m.expect_failures) reason += (reason.empty() ? "" : "; ") + f;
-    }
+    const run::RunOutcome o = run::outcomeOf(m);
+    status = run::toInt(o.code);
+    reason = o.summary();
   } catch (const std::exception& e) {
     status = run::toInt(run::ExitCode::kBadInput);
     reason = e.what();
@@ -106,28 +109,15 @@ std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions&
   status_out = status;
   reason_out = reason;
   if (!ran) {
-    row += std::string(20, ',');  // the 20 metric columns after the reason stay empty
+    row += std::string(7 + kStatColumns, ',');  // the metric columns after the reason stay empty
     return row;
   }
   row += std::string(",") + (m.completed ? "true" : "false") + "," + m.end_reason;
   row += std::string(",") + (m.reached_insertion ? "true" : "false");
   row += "," + num(m.sim_time_s) + "," + std::to_string(m.control_steps);
   row += "," + num(m.approach_duration_s) + "," + num(m.path_progress);
-  if (!m.reached_insertion) {
-    row += std::string(13, ',');  // rcm (4), path (4), trocar (3), trocar rcm, estimate columns
-    return row;  // no insertion: its statistics stay empty, not 0
-  }
-  row += "," + num(m.rcm_error_m.max()) + "," + num(m.rcm_error_m.rms()) + "," + num(m.rcm_error_m.mean()) +
-         "," + num(m.rcm_error_m.stddev());
-  row += "," + num(m.path_error_m.max()) + "," + num(m.path_error_m.rms()) + "," +
-         num(m.path_error_m.mean()) + "," + num(m.path_error_m.stddev());
-  if (m.has_trocar) {
-    row += "," + num(m.trocar_force_n.max()) + "," + num(m.trocar_force_n.rms()) + "," +
-           num(m.trocar_displacement_m.max()) + "," + num(m.rcm_error_trocar_m.max());
-  } else {
-    row += ",,,,";
-  }
-  row += "," + num(m.incision_estimate_error_m.max());
+  // never measured (no insertion, no trocar): empty, not 0
+  for (std::size_t i = 0; i < kStatColumns; ++i) row += "," + num(run::metricColumns()[i].value(m));
   return row;
 }
 
@@ -172,7 +162,7 @@ std::map<long long, std::string> readPartialRows(const std::string& path, const 
 std::string sweepCsvHeader(const SweepGrid& grid) {
   std::string h = "point";
   for (const auto& a : grid.axes()) h += "," + csvField(a.key);
-  return h + "," + kMetricColumns;
+  return h + "," + metricHeader();
 }
 
 SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {

@@ -27,7 +27,7 @@ TEST(CliSweep, JobsAndShardsGiveTheSameFile) {
   const CommandResult r1 = rcmsim(base + "--jobs 1 --out '" + (tmp / "j1") + "'", tmp);
   ASSERT_EQ(r1.status, 4) << r1.err;
   EXPECT_NE(r1.err.find("4 of 6 points failed"), std::string::npos) << r1.err;
-  EXPECT_NE(r1.err.find("the first: point 1: rcm_error_max: measured"), std::string::npos) << r1.err;
+  EXPECT_NE(r1.err.find("the first: point 1: expect.rcm_error_max: measured"), std::string::npos) << r1.err;
   ASSERT_EQ(rcmsim(base + "--jobs 2 --out '" + (tmp / "j2") + "'", tmp).status, 4);
   for (int i = 1; i <= 2; ++i) {
     const CommandResult r = rcmsim(base + "--jobs 2 --shard " + std::to_string(i) + "/2 --out '" +
