@@ -56,17 +56,12 @@ class LastSample : public run::StepObserver {
     t_s = s.t_s;
     q = *s.truth.q;
     plant = s.plant;
-    phase = control::toString(s.phase());
-    rcm = s.truth.rcm_error_m;
-    path = s.truth.path_error_m;
-    p_WT = s.truth.p_WT;
+    overlay = overlayOf(s);
   }
   double t_s{0.0};
   control::JointVector q;
   sim::DynamicPlant* plant{nullptr};
-  const char* phase{""};
-  double rcm{0.0}, path{0.0};
-  Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};
+  render::OverlayState overlay;
 };
 
 }  // namespace
@@ -280,12 +275,6 @@ int renderCommand(const Args& raw) {
     render::SceneDecor decor;
     decor.setReferencePath(scenario::pathPointsWorld(s));
     decor.setIncisionPoint(s.trocar.position);
-    render::OverlayState o;
-    o.t_s = last.t_s;
-    o.phase = last.phase;
-    o.rcm_error_m = last.rcm;
-    o.path_error_m = last.path;
-    o.p_WT = last.p_WT;
     // a run that ended before --at (path end, duration) has no frame there: say so, draw none
     if (m.completed && last.t_s + 0.5 * s.control.period < at) {
       char end[64];
@@ -294,8 +283,8 @@ int renderCommand(const Args& raw) {
                  end + " s: " + m.end_reason + ")");
       return run::toInt(run::ExitCode::kUsage);
     }
-    render::renderSnapshot(runner.worldModel().get(), d, vc.camera, &o, vc.width, vc.height, png, &decor);
-    std::printf("%s: frame at t = %.3f s (%s)%s\n", png.c_str(), last.t_s, last.phase,
+    render::renderSnapshot(runner.worldModel().get(), d, vc.camera, &last.overlay, vc.width, vc.height, png, &decor);
+    std::printf("%s: frame at t = %.3f s (%s)%s\n", png.c_str(), last.t_s, last.overlay.phase,
                 m.completed ? "" : " [run aborted before --at]");
     return 0;
   } catch (const std::exception& e) {

@@ -31,13 +31,18 @@ void VideoObserver::onStep(const run::StepSample& s) {
   if (s.t_s + 1e-9 < due) return;
   while (first_t_ + static_cast<double>(frames_due_) / fps_ <= s.t_s + 1e-9) ++frames_due_;
   mjData* d = s.plant ? s.plant->data() : view_.pose(*s.truth.q, s.t_s);
+  recorder_.update(s.t_s, d, overlayOf(s));
+}
+
+render::OverlayState overlayOf(const run::StepSample& s) {
+  // what a frame shows is the world's state (the truth), and the controller's phase
   render::OverlayState o;
   o.t_s = s.t_s;
   o.phase = control::toString(s.phase());
   o.rcm_error_m = s.truth.rcm_error_m;
   o.path_error_m = s.truth.path_error_m;
   o.p_WT = s.truth.p_WT;
-  recorder_.update(s.t_s, d, o);
+  return o;
 }
 
 render::VideoConfig videoConfigFor(const scenario::Scenario& s) {

@@ -9,7 +9,7 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
 rcmsim_library(NAME render
   SOURCES camera_spec.cpp gl_context.cpp live_figure.cpp overlay_state.cpp
-          png_writer.cpp scene_decor.cpp scene_renderer.cpp snapshot.cpp
+          png_writer.cpp scene_decor.cpp scene_drawer.cpp scene_renderer.cpp snapshot.cpp
           video_config.cpp video_encoder.cpp video_recorder.cpp
   PUBLIC_LIBS mujoco::mujoco Eigen3::Eigen
   PRIVATE_LIBS ${LODEPNG_LIBRARY} Threads::Threads ${CMAKE_DL_LIBS})

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "rcmsim/render/gl_context.hpp"
@@ -30,19 +31,10 @@ int fontScaleFor(int height) {
 
 struct SceneRenderer::Impl {
   GlContext gl;
-  const mjModel* m{nullptr};
   std::unique_ptr<mjModel, ModelDeleter> gl_model;  // copy with a larger off-screen buffer
-  mjvScene scn{};
+  std::optional<SceneDrawer> drawer;
   mjrContext con{};
-  mjvOption opt{};
-  mjvPerturb pert{};
-  FrameLayout layout{};
-  mjvCamera cam_main{};
-  mjvCamera cam_second{};
-  bool scene_made{false};
   bool context_made{false};
-  char labels[128]{};
-  char values[256]{};
 
   ~Impl() {
     // GL objects must be freed with their context current
@@ -51,7 +43,6 @@ struct SceneRenderer::Impl {
     } catch (...) {
     }
     if (context_made) mjr_freeContext(&con);
-    if (scene_made) mjv_freeScene(&scn);
   }
 };
 
@@ -73,7 +64,6 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height,
   }
   impl_ = std::make_unique<Impl>();
   Impl& s = *impl_;
-  s.m = m;
 
   // the off-screen buffer (size, multisampling) comes from the model; a private copy changes it
   // when the frame does not fit or other multisampling is asked for
@@ -90,15 +80,11 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height,
   }
 
   // abstract scene: model geoms plus room for the decorations
-  mjv_defaultScene(&s.scn);
-  const int maxgeom =
-      2 * (m->ngeom + m->nsite) + 500 + SceneDecor::kMaxGeoms + std::max(0, options.extra_geoms);
-  mjv_makeScene(m, &s.scn, maxgeom);
-  s.scene_made = true;
-  s.scn.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
-  s.scn.flags[mjRND_REFLECTION] = options.reflections ? 1 : 0;
-  mjv_defaultOption(&s.opt);
-  mjv_defaultPerturb(&s.pert);
+  DrawerOptions drawer_options;
+  drawer_options.shadows = options.shadows;
+  drawer_options.reflections = options.reflections;
+  drawer_options.extra_geoms = options.extra_geoms;
+  s.drawer.emplace(m, drawer_options);
 
   // GL context on the off-screen framebuffer
   mjr_defaultContext(&s.con);
@@ -114,20 +100,11 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height,
         << " smaller than " << width << "x" << height;
     throw RenderError(msg.str());
   }
-  // until setLayout(): MuJoCo's default free camera framing the whole model
-  s.layout.main.type = CameraSpec::Type::kFree;
-  mjv_defaultFreeCamera(m, &s.cam_main);
 }
 
 SceneRenderer::~SceneRenderer() = default;
 
-void SceneRenderer::setLayout(const FrameLayout& layout) {
-  Impl& s = *impl_;
-  FrameLayout checked = layout;
-  checked.main.apply(s.m, &s.cam_main);
-  if (checked.side_by_side) checked.second.apply(s.m, &s.cam_second);
-  s.layout = checked;
-}
+void SceneRenderer::setLayout(const FrameLayout& layout) { impl_->drawer->setLayout(layout); }
 
 void SceneRenderer::renderFrame(mjData* d, const SceneDecor* decor, const OverlayState* overlay,
                                 LiveErrorFigure* figure, unsigned char* rgb_out) {
@@ -135,47 +112,12 @@ void SceneRenderer::renderFrame(mjData* d, const SceneDecor* decor, const Overla
   s.gl.makeCurrent();
   mjr_setBuffer(mjFB_OFFSCREEN, &s.con);
   const mjrRect full{0, 0, width_, height_};
-  const int half = width_ / 2;
-  const mjrRect left = s.layout.side_by_side ? mjrRect{0, 0, half, height_} : full;
-  const mjrRect right{half, 0, width_ - half, height_};
-
-  // 3D views
-  mjv_updateScene(s.m, d, &s.opt, &s.pert, &s.cam_main, mjCAT_ALL, &s.scn);
-  if (decor) decor->appendTo(&s.scn);
-  mjr_render(left, &s.scn, &s.con);
-  if (s.layout.side_by_side) {
-    mjv_updateScene(s.m, d, &s.opt, &s.pert, &s.cam_second, mjCAT_ALL, &s.scn);
-    if (decor) decor->appendTo(&s.scn);
-    mjr_render(right, &s.scn, &s.con);
-    const char* name = s.layout.second.type == CameraSpec::Type::kNamed
-                           ? s.layout.second.name.c_str()
-                           : "free camera";
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, right, name, nullptr, &s.con);
-  }
-
-  // text: time, phase, errors
-  if (overlay && s.layout.overlay_text) {
-    char rcm[32];
-    char path[32];
-    formatLengthUm(overlay->rcm_error_m, rcm, sizeof(rcm));
-    formatLengthUm(overlay->path_error_m, path, sizeof(path));
-    std::snprintf(s.labels, sizeof(s.labels), "time\nphase\nRCM error\npath error");
-    std::snprintf(s.values, sizeof(s.values), "%.3f s\n%s\n%s\n%s", overlay->t_s,
-                  overlay->phase ? overlay->phase : "", rcm, path);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, left, s.labels, s.values, &s.con);
-  }
-
-  // live plot in the top-right corner of the main view: the shipped cameras show the tool and
-  // the tissue plate in the lower half
-  if (figure && s.layout.live_plot) {
-    const int fw = std::max(left.width * 2 / 5, 1);
-    const int fh = std::max(left.height * 2 / 5, 1);
-    figure->draw(mjrRect{left.left + left.width - fw, left.height - fh, fw, fh}, &s.con);
-  }
-
+  s.drawer->draw(d, full, &s.con, decor, overlay, figure);
   mjr_readPixels(rgb_out, nullptr, full, &s.con);
 }
 
-int SceneRenderer::lastGeomCount() const { return impl_->scn.ngeom; }
+int SceneRenderer::lastGeomCount() const { return impl_->drawer->lastGeomCount(); }
+
+SceneDrawer& SceneRenderer::drawer() { return *impl_->drawer; }
 
 }  // namespace rcmsim::render

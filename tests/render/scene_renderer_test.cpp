@@ -240,3 +240,39 @@ TEST_F(SceneRendererTest, MultisamplesOptionSwitchesAntiAliasingAndIsChecked) {
 
 }  // namespace
 }  // namespace rcmsim::render
+
+namespace rcmsim::render {
+namespace {
+
+TEST(SceneDrawer, ItsSceneIsMadeWithoutAnyOpenGlContext) {
+  // the drawer is the context-free half: a window can own the GL context and draw with it
+  test::ModelPtr m = test::loadXml(test::kTestXml);
+  ASSERT_TRUE(m);
+  SceneDrawer drawer(m.get());
+  EXPECT_GE(drawer.scene().maxgeom, 2 * (m->ngeom + m->nsite) + SceneDecor::kMaxGeoms);
+  EXPECT_EQ(drawer.lastGeomCount(), 0);
+  FrameLayout layout;
+  layout.main = CameraSpec::named("no_such_camera");
+  EXPECT_THROW(drawer.setLayout(layout), RenderError);
+  EXPECT_THROW(SceneDrawer(nullptr), RenderError);
+}
+
+TEST(SceneDrawer, TheRenderersFrameFollowsItsDrawersCamera) {
+  test::ModelPtr m = test::loadXml(test::kTestXml);
+  ASSERT_TRUE(m);
+  test::DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  SceneRenderer r(m.get(), kW, kH);
+  std::vector<unsigned char> a(3 * kW * kH), b(3 * kW * kH), c(3 * kW * kH);
+  r.renderFrame(d.get(), nullptr, nullptr, nullptr, a.data());
+  r.renderFrame(d.get(), nullptr, nullptr, nullptr, b.data());
+  EXPECT_EQ(a, b);  // the same state and camera: the same pixels
+  r.drawer().mainCamera().azimuth += 90.0;
+  r.renderFrame(d.get(), nullptr, nullptr, nullptr, c.data());
+  long differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ += a[i] != c[i];
+  EXPECT_GT(differ, static_cast<long>(a.size() / 50));
+}
+
+}  // namespace
+}  // namespace rcmsim::render

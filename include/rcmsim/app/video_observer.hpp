@@ -53,4 +53,8 @@ class VideoObserver : public run::StepObserver {
 /// The video settings a scenario's `output:` section asks for.
 render::VideoConfig videoConfigFor(const scenario::Scenario& s);
 
+/// What a frame's overlay shows of a step: its time, the controller's phase, the true RCM and
+/// path errors and the true tool tip (the video, `rcmsim render` and a viewer fill it here).
+render::OverlayState overlayOf(const run::StepSample& s);
+
 }  // namespace rcmsim::app

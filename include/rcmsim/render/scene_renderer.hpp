@@ -1,4 +1,5 @@
-// Off-screen renderer of a MuJoCo model: GL context, mjvScene and mjrContext in one RAII owner.
+// Off-screen renderer of a MuJoCo model: the OSMesa context and mjrContext in one RAII owner,
+// drawing through a SceneDrawer.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -7,6 +8,7 @@
 
 #include "rcmsim/render/camera_spec.hpp"
 #include "rcmsim/render/overlay_state.hpp"
+#include "rcmsim/render/scene_drawer.hpp"
 
 namespace rcmsim::render {
 
@@ -21,18 +23,6 @@ struct RendererOptions {
   /// off-screen multisampling (anti-aliasing) samples per pixel; -1 keeps the model's
   /// <visual><quality offsamples>. With llvmpipe 4 samples cost about 2.5x the CPU of 0.
   int multisamples{-1};
-};
-
-/// What one frame shows: a main view, optionally split with a second view side by side.
-///
-/// Side by side keeps the output size: the frame is split into a left half (main camera) and a
-/// right half (second camera), each (width/2) x height pixels.
-struct FrameLayout {
-  CameraSpec main;                                   ///< left (or only) view
-  bool side_by_side{false};                          ///< split the frame in two views
-  CameraSpec second{CameraSpec::named("incision")};  ///< right view when side_by_side
-  bool overlay_text{true};                           ///< draw time, phase and errors
-  bool live_plot{true};                              ///< draw the live error figure
 };
 
 /// Renders frames of a model off-screen with OSMesa (software OpenGL) through MuJoCo's
@@ -69,6 +59,8 @@ class SceneRenderer {
 
   /// Number of geoms in the scene after the last frame (model + decor).
   int lastGeomCount() const;
+  /// The drawer it renders with (the abstract scene and cameras).
+  SceneDrawer& drawer();
 
  private:
   struct Impl;
