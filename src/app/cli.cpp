@@ -91,11 +91,12 @@ const CommandSpec kCommands[] = {
      "      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline.\n",
      baselineCommand},
     {"info",
-     "  rcmsim info [SCENARIO.yaml] [--param KEY=VALUE]... [--world]\n",
+     "  rcmsim info [SCENARIO.yaml] [--param KEY=VALUE]... [--world] | info --settings\n",
      "      Prints the scenario's arm: the chain from base to tip link (joints, types, limits,\n"
      "      servo gains), the tool mount, the reach and the start configuration (robot.initial_q,\n"
      "      or the one auto found), and the URDF's warnings; --world adds the world summary.\n"
-     "      Without SCENARIO: a summary of the default simulated world.\n",
+     "      Without SCENARIO: a summary of the default simulated world. --settings prints the\n"
+     "      table of the settings declared once (key, unit, default, range, meaning) as markdown.\n",
      infoCommand},
     {"export-mjcf",
      "  rcmsim export-mjcf SCENARIO.yaml --out WORLD.xml [--param KEY=VALUE]...\n",

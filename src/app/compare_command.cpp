@@ -25,6 +25,7 @@
 #include "rcmsim/plot/run_figures.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/app/run_folder.hpp"
+#include "rcmsim/scenario/enum_names.hpp"
 #include "rcmsim/run/exit_code.hpp"
 #include "rcmsim/run/metric_columns.hpp"
 #include "rcmsim/run/run_outcome.hpp"
@@ -36,8 +37,13 @@ namespace fs = std::filesystem;
 namespace rcmsim::app {
 namespace {
 
+// control.method's names, from the one table (scenario/enum_names.hpp)
 const std::vector<std::string>& knownMethods() {
-  static const std::vector<std::string> m = {"task_priority", "augmented_jacobian", "weighted"};
+  static const std::vector<std::string> m = [] {
+    std::vector<std::string> v;
+    for (const auto& c : scenario::enumChoices<scenario::ControlMethodKind>()) v.push_back(c.first);
+    return v;
+  }();
   return m;
 }
 
@@ -48,8 +54,8 @@ std::vector<std::string> parseMethods(const std::string& list) {
   while (std::getline(ss, item, ',')) {
     const auto& known = knownMethods();
     if (std::find(known.begin(), known.end(), item) == known.end()) {
-      throw UsageError("--methods: unknown method '" + item +
-                       "' (expected task_priority, augmented_jacobian or weighted)");
+      throw UsageError("--methods: unknown method '" + item + "' (expected " +
+                       scenario::enumNameList<scenario::ControlMethodKind>() + ")");
     }
     if (std::find(out.begin(), out.end(), item) != out.end()) {
       throw UsageError("--methods: '" + item + "' is listed twice");
@@ -180,7 +186,7 @@ int compareCommand(const Args& raw) {
                           {"--out", "--methods", "--jobs", "--max-time", "--model-dir"}, {"--param"});
     if (a.positional.size() != 1) throw UsageError("compare needs exactly one SCENARIO file (see --help)");
     if (a.value("--out").empty()) throw UsageError("compare needs --out DIR");
-    methods = parseMethods(a.value("--methods", "task_priority,augmented_jacobian,weighted"));
+    methods = parseMethods(a.value("--methods", scenario::enumNameList<scenario::ControlMethodKind>(",")));
     if (!a.value("--jobs").empty()) jobs = static_cast<int>(parsePositiveInt(a.value("--jobs"), "--jobs"));
     if (!a.value("--max-time").empty()) {
       max_time = parseDouble(a.value("--max-time"), "--max-time");

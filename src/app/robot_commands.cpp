@@ -9,6 +9,7 @@
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
+#include "rcmsim/scenario/settings_table.hpp"
 #include "rcmsim/run/model_paths.hpp"
 #include "rcmsim/run/robot_setup.hpp"
 #include "rcmsim/run/runner.hpp"
@@ -81,11 +82,21 @@ std::string describeRobot(const scenario::Scenario& s, const run::RobotSetup& r)
 int infoCommand(const Args& raw) {
   ParsedArgs a;
   try {
-    a = ParsedArgs::parse(raw, {"--world"}, {"--model-dir"}, {"--param"});
+    a = ParsedArgs::parse(raw, {"--world", "--settings"}, {"--model-dir"}, {"--param"});
     if (a.positional.size() > 1) throw UsageError("info takes at most one SCENARIO file");
+    if (a.has("--settings") && !a.positional.empty()) {
+      throw UsageError("info --settings takes no SCENARIO file");
+    }
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
+  }
+  if (a.has("--settings")) {
+    // the settings declared in the table: key, unit, default, range and meaning
+    for (const char* section : {"control", "sensing"}) {
+      std::printf("### `%s`\n\n%s\n", section, scenario::settingsMarkdown(section).c_str());
+    }
+    return 0;
   }
   try {
     const std::string dir = a.value("--model-dir").empty() ? run::findModelDir() : a.value("--model-dir");

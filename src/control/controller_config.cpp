@@ -10,7 +10,7 @@ namespace {
 
 [[noreturn]] void fail(const char* field, double value, const char* expectation) {
   std::ostringstream os;
-  os << "controller." << field << ": " << value << " must be " << expectation;
+  os << "control." << field << ": " << value << " must be " << expectation;
   throw std::invalid_argument(os.str());
 }
 

@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include "checker.hpp"
+#include "settings.hpp"
 #include "message_format.hpp"
+#include "rcmsim/scenario/enum_names.hpp"
 #include "rcmsim/scenario/path_points.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
 
@@ -11,59 +14,7 @@ namespace {
 
 using detail::formatNumber;
 
-// range checks that name the key, the value and the expectation
-class Checker {
- public:
-  explicit Checker(const Scenario& s) : s_(s) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-    throw ScenarioError(s_.source, key, message + detail::overrideNote(s_.overrides, key));
-  }
-  void finite(const std::string& key, double v, const std::string& unit) const {
-    if (!std::isfinite(v)) fail(key, formatNumber(v) + " must be a finite number (" + unit + ")");
-  }
-  void positive(const std::string& key, double v, const std::string& unit) const {
-    finite(key, v, unit);
-    if (!(v > 0.0)) fail(key, formatNumber(v) + " must be > 0 " + unit);
-  }
-  void nonNegative(const std::string& key, double v, const std::string& unit) const {
-    finite(key, v, unit);
-    if (!(v >= 0.0)) fail(key, formatNumber(v) + " must be >= 0 " + unit);
-  }
-  void negative(const std::string& key, double v, const std::string& unit) const {
-    finite(key, v, unit);
-    if (!(v < 0.0)) fail(key, formatNumber(v) + " must be < 0 " + unit);
-  }
-  void inRange(const std::string& key, double v, double lo, double hi,
-               const std::string& unit) const {
-    finite(key, v, unit);
-    if (!(v >= lo && v <= hi)) {
-      fail(key, formatNumber(v) + " must be in [" + formatNumber(lo) + ", " + formatNumber(hi) +
-                    "] " + unit);
-    }
-  }
-  void finiteVector(const std::string& key, const Eigen::Vector3d& v,
-                    const std::string& unit) const {
-    for (int i = 0; i < 3; ++i) finite(key + "[" + std::to_string(i) + "]", v[i], unit);
-  }
-  // the explicit Euler step of e' = -k e is stable (and not oscillating past dead-beat twice) for
-  // k * period <= 2
-  void eulerStable(const std::string& key, double gain, double period) const {
-    if (std::abs(gain) * period > 2.0 + 1e-12) {
-      fail(key, formatNumber(gain) + " 1/s with control.period " + formatNumber(period) +
-                    " s gives |gain|*period = " + formatNumber(std::abs(gain) * period) +
-                    ", must be <= 2 (the discrete loop diverges)");
-    }
-  }
-  void evenPixels(const std::string& key, int v) const {
-    if (v < 16 || v > 4096 || v % 2 != 0) {
-      fail(key, std::to_string(v) + " must be an even number of px in [16, 4096]");
-    }
-  }
-
- private:
-  const Scenario& s_;
-};
+using detail::Checker;
 
 bool isSafeNameChar(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -83,43 +34,7 @@ void Scenario::validate() const {
   c.positive("duration", duration, "s");
 
   // control: gains and the discrete-time stability of each first-order loop
-  c.positive("control.period", control.period, "s");
-  if (control.period > 1.0)
-    c.fail("control.period", formatNumber(control.period) + " must be <= 1 s");
-  c.positive("control.lambda", control.lambda, "1/s");
-  c.eulerStable("control.lambda", control.lambda, control.period);
-  c.positive("control.approach_gain", control.approach_gain, "1/s");
-  c.eulerStable("control.approach_gain", control.approach_gain, control.period);
-  c.nonNegative("control.entry_alignment_gain", control.entry_alignment_gain, "1/s");
-  c.eulerStable("control.entry_alignment_gain", control.entry_alignment_gain, control.period);
-  c.negative("control.beta", control.beta, "1/s");
-  c.eulerStable("control.beta", control.beta, control.period);
-  c.positive("control.v_tissue", control.v_tissue, "m/s");
-  c.positive("control.approach_tolerance", control.approach_tolerance, "m");
-  c.nonNegative("control.damping", control.damping, "(DLS damping)");
-  c.nonNegative("control.joint_limit_gain", control.joint_limit_gain, "1/s");
-  c.eulerStable("control.joint_limit_gain", control.joint_limit_gain, control.period);
-  c.positive("control.max_tip_speed", control.max_tip_speed, "m/s");
-  c.positive("control.max_tool_angular_speed", control.max_tool_angular_speed, "rad/s");
-  c.positive("control.corner_tolerance", control.corner_tolerance, "m");
-  if (control.augmented_k_task) {
-    c.positive("control.augmented.k_task", *control.augmented_k_task, "1/s");
-    c.eulerStable("control.augmented.k_task", *control.augmented_k_task, control.period);
-  }
-  if (control.augmented_k_rcm) {
-    c.positive("control.augmented.k_rcm", *control.augmented_k_rcm, "1/s");
-    c.eulerStable("control.augmented.k_rcm", *control.augmented_k_rcm, control.period);
-  }
-  c.positive("control.augmented.damping", control.augmented_damping, "m");
-  if (control.augmented_damping > 0.1)
-    c.fail("control.augmented.damping", formatNumber(control.augmented_damping) + " must be <= 0.1 m");
-  c.positive("control.weighted.w_rcm", control.weighted_w_rcm, "(dimensionless)");
-  if (control.weighted_w_rcm > 1e6)
-    c.fail("control.weighted.w_rcm", formatNumber(control.weighted_w_rcm) + " must be <= 1e6");
-  c.positive("control.weighted.w_path", control.weighted_w_path, "(dimensionless)");
-  if (control.weighted_w_path > 1e6)
-    c.fail("control.weighted.w_path", formatNumber(control.weighted_w_path) + " must be <= 1e6");
-  c.positive("control.weighted.damping", control.weighted_damping, "m");
+  detail::checkSettings(c, "control", detail::controlSettings(), control, control.period);
 
   // physics: the control period is a whole number of MuJoCo steps
   c.positive("physics.timestep", physics.timestep, "s");
@@ -198,7 +113,7 @@ void Scenario::validate() const {
            formatNumber(disturbance.trocar_motion.frequency) + " must be in (0, 5] Hz");
   }
   c.finite("disturbance.trocar_motion.phase", disturbance.trocar_motion.phase, "rad");
-  c.inRange("sensing.trocar_delay", sensing.trocar_delay, 0.0, 1.0, "s");
+  detail::checkSettings(c, "sensing", detail::sensingSettings(), sensing, control.period);
   {
     const double n = sensing.trocar_delay / control.period;
     if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
@@ -207,24 +122,14 @@ void Scenario::validate() const {
                                          formatNumber(control.period) + " s");
     }
   }
-  c.inRange("sensing.trocar_noise_std", sensing.trocar_noise_std, 0.0, 0.01, "m");
-  c.positive("sensing.trocar_filter", sensing.trocar_filter, "s");
-  if (sensing.trocar_filter > 1.0) {
-    c.fail("sensing.trocar_filter", formatNumber(sensing.trocar_filter) + " must be in (0, 1] s");
-  }
   if (control.incision_estimate == IncisionEstimate::kMeasured &&
       sensing.trocar_filter < 2.0 * control.period) {
     c.fail("sensing.trocar_filter", formatNumber(sensing.trocar_filter) +
                                         " s must be at least 2 control periods (" +
                                         formatNumber(2.0 * control.period) + " s)");
   }
-  c.inRange("sensing.joint_noise_std", sensing.joint_noise_std, 0.0, 0.1, "rad");
   c.inRange("sensing.joint_filter_cutoff", sensing.joint_filter_cutoff, 0.0, 0.5 / control.period,
             "Hz (0: off; at most the Nyquist frequency 0.5 / control.period)");
-  if (sensing.command_delay < 0 || sensing.command_delay > 1000) {
-    c.fail("sensing.command_delay",
-           std::to_string(sensing.command_delay) + " must be an integer in [0, 1000] control periods");
-  }
   if (seed < 0) c.fail("seed", std::to_string(seed) + " must be an integer >= 0");
   if (mode == Mode::kKinematic) {
     // the kinematic plant has no trocar body and no joint dynamics
@@ -322,52 +227,15 @@ control::ToolModel Scenario::toolModel() const {
   return t;
 }
 
-const char* toString(Mode v) { return v == Mode::kKinematic ? "kinematic" : "dynamic"; }
-const char* toString(KinematicIntegration v) {
-  return v == KinematicIntegration::kPose ? "pose" : "joint";
-}
-const char* toString(NullspaceMethod v) {
-  return v == NullspaceMethod::kAnalytic ? "analytic" : "svd";
-}
-const char* toString(PhysicsIntegrator v) {
-  return v == PhysicsIntegrator::kImplicitFast ? "implicitfast" : "implicit";
-}
-const char* toString(IncisionEstimate v) {
-  return v == IncisionEstimate::kNominal ? "nominal" : "measured";
-}
-const char* toString(LimitsMode v) { return v == LimitsMode::kEnforce ? "enforce" : "report"; }
-const char* toString(ControlMethodKind v) {
-  switch (v) {
-    case ControlMethodKind::kTaskPriority: return "task_priority";
-    case ControlMethodKind::kAugmentedJacobian: return "augmented_jacobian";
-    case ControlMethodKind::kWeighted: return "weighted";
-  }
-  return "?";
-}
-const char* toString(PathFrame v) { return v == PathFrame::kTrocar ? "trocar" : "world"; }
-const char* toString(PathType v) {
-  switch (v) {
-    case PathType::kPolyline:
-      return "polyline";
-    case PathType::kHelix:
-      return "helix";
-    case PathType::kCircle:
-      return "circle";
-    case PathType::kCsv:
-      return "csv";
-  }
-  return "?";
-}
-const char* toString(CameraView v) {
-  switch (v) {
-    case CameraView::kOverview:
-      return "overview";
-    case CameraView::kIncision:
-      return "incision";
-    case CameraView::kFree:
-      return "free";
-  }
-  return "?";
-}
+const char* toString(Mode v) { return enumName(v); }
+const char* toString(KinematicIntegration v) { return enumName(v); }
+const char* toString(NullspaceMethod v) { return enumName(v); }
+const char* toString(PhysicsIntegrator v) { return enumName(v); }
+const char* toString(IncisionEstimate v) { return enumName(v); }
+const char* toString(LimitsMode v) { return enumName(v); }
+const char* toString(ControlMethodKind v) { return enumName(v); }
+const char* toString(PathFrame v) { return enumName(v); }
+const char* toString(PathType v) { return enumName(v); }
+const char* toString(CameraView v) { return enumName(v); }
 
 }  // namespace rcmsim::scenario

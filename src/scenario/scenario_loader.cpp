@@ -8,7 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "rcmsim/scenario/enum_names.hpp"
 #include "rcmsim/scenario/path_csv.hpp"
+#include "settings.hpp"
 #include "yaml_reader.hpp"
 
 namespace rcmsim::scenario {
@@ -174,114 +176,11 @@ void ifPresent(const YAML::Node& map, const char* key, F&& read) {
 }
 
 void readControl(const YamlContext& ctx, const YAML::Node& m, ControlConfig& c) {
-  checkKeys(ctx, m, "control",
-            {"period", "lambda", "approach_gain", "beta", "v_tissue", "approach_tolerance",
-             "entry_alignment_gain", "nullspace", "damping", "joint_limit_gain", "limits",
-             "max_tip_speed", "max_tool_angular_speed", "corner_tolerance", "incision_estimate",
-             "method", "augmented", "weighted"});
-  ifPresent(m, "method", [&](const YAML::Node& n) {
-    c.method = readEnum<ControlMethodKind>(
-        ctx, n, "control.method",
-        {{"task_priority", ControlMethodKind::kTaskPriority},
-         {"augmented_jacobian", ControlMethodKind::kAugmentedJacobian},
-         {"weighted", ControlMethodKind::kWeighted}});
-  });
-  ifPresent(m, "augmented", [&](const YAML::Node& am) {
-    checkKeys(ctx, am, "control.augmented", {"k_task", "k_rcm", "damping"});
-    ifPresent(am, "damping", [&](const YAML::Node& n) {
-      c.augmented_damping = readDouble(ctx, n, "control.augmented.damping", "m");
-    });
-    ifPresent(am, "k_task", [&](const YAML::Node& n) {
-      c.augmented_k_task = readDouble(ctx, n, "control.augmented.k_task", "1/s");
-    });
-    ifPresent(am, "k_rcm", [&](const YAML::Node& n) {
-      c.augmented_k_rcm = readDouble(ctx, n, "control.augmented.k_rcm", "1/s");
-    });
-  });
-  ifPresent(m, "weighted", [&](const YAML::Node& wm) {
-    checkKeys(ctx, wm, "control.weighted", {"w_rcm", "w_path", "damping"});
-    ifPresent(wm, "w_rcm", [&](const YAML::Node& n) {
-      c.weighted_w_rcm = readDouble(ctx, n, "control.weighted.w_rcm", "(dimensionless)");
-    });
-    ifPresent(wm, "w_path", [&](const YAML::Node& n) {
-      c.weighted_w_path = readDouble(ctx, n, "control.weighted.w_path", "(dimensionless)");
-    });
-    ifPresent(wm, "damping", [&](const YAML::Node& n) {
-      c.weighted_damping = readDouble(ctx, n, "control.weighted.damping", "m");
-    });
-  });
-  ifPresent(m, "period",
-            [&](const YAML::Node& n) { c.period = readDouble(ctx, n, "control.period", "s"); });
-  ifPresent(m, "lambda",
-            [&](const YAML::Node& n) { c.lambda = readDouble(ctx, n, "control.lambda", "1/s"); });
-  ifPresent(m, "approach_gain", [&](const YAML::Node& n) {
-    c.approach_gain = readDouble(ctx, n, "control.approach_gain", "1/s");
-  });
-  ifPresent(m, "entry_alignment_gain", [&](const YAML::Node& n) {
-    c.entry_alignment_gain = readDouble(ctx, n, "control.entry_alignment_gain", "1/s");
-  });
-  ifPresent(m, "beta",
-            [&](const YAML::Node& n) { c.beta = readDouble(ctx, n, "control.beta", "1/s"); });
-  ifPresent(m, "v_tissue", [&](const YAML::Node& n) {
-    c.v_tissue = readDouble(ctx, n, "control.v_tissue", "m/s");
-  });
-  ifPresent(m, "approach_tolerance", [&](const YAML::Node& n) {
-    c.approach_tolerance = readDouble(ctx, n, "control.approach_tolerance", "m");
-  });
-  ifPresent(m, "nullspace", [&](const YAML::Node& n) {
-    c.nullspace = readEnum<NullspaceMethod>(
-        ctx, n, "control.nullspace",
-        {{"analytic", NullspaceMethod::kAnalytic}, {"svd", NullspaceMethod::kSvd}});
-  });
-  ifPresent(m, "damping", [&](const YAML::Node& n) {
-    c.damping = readDouble(ctx, n, "control.damping", "DLS damping");
-  });
-  ifPresent(m, "joint_limit_gain", [&](const YAML::Node& n) {
-    c.joint_limit_gain = readDouble(ctx, n, "control.joint_limit_gain", "1/s");
-  });
-  ifPresent(m, "limits", [&](const YAML::Node& n) {
-    c.limits = readEnum<LimitsMode>(ctx, n, "control.limits",
-                                    {{"enforce", LimitsMode::kEnforce},
-                                     {"report", LimitsMode::kReport}});
-  });
-  ifPresent(m, "max_tip_speed", [&](const YAML::Node& n) {
-    c.max_tip_speed = readDouble(ctx, n, "control.max_tip_speed", "m/s");
-  });
-  ifPresent(m, "max_tool_angular_speed", [&](const YAML::Node& n) {
-    c.max_tool_angular_speed = readDouble(ctx, n, "control.max_tool_angular_speed", "rad/s");
-  });
-  ifPresent(m, "corner_tolerance", [&](const YAML::Node& n) {
-    c.corner_tolerance = readDouble(ctx, n, "control.corner_tolerance", "m");
-  });
-  ifPresent(m, "incision_estimate", [&](const YAML::Node& n) {
-    c.incision_estimate = readEnum<IncisionEstimate>(
-        ctx, n, "control.incision_estimate",
-        {{"nominal", IncisionEstimate::kNominal}, {"measured", IncisionEstimate::kMeasured}});
-  });
+  detail::readSettings(ctx, m, "control", detail::controlSettings(), c);
 }
 
 void readSensing(const YamlContext& ctx, const YAML::Node& m, SensingConfig& c) {
-  checkKeys(ctx, m, "sensing",
-            {"trocar_delay", "trocar_noise_std", "trocar_filter", "joint_noise_std",
-             "joint_filter_cutoff", "command_delay"});
-  ifPresent(m, "joint_filter_cutoff", [&](const YAML::Node& n) {
-    c.joint_filter_cutoff = readDouble(ctx, n, "sensing.joint_filter_cutoff", "Hz");
-  });
-  ifPresent(m, "trocar_delay", [&](const YAML::Node& n) {
-    c.trocar_delay = readDouble(ctx, n, "sensing.trocar_delay", "s");
-  });
-  ifPresent(m, "trocar_noise_std", [&](const YAML::Node& n) {
-    c.trocar_noise_std = readDouble(ctx, n, "sensing.trocar_noise_std", "m");
-  });
-  ifPresent(m, "trocar_filter", [&](const YAML::Node& n) {
-    c.trocar_filter = readDouble(ctx, n, "sensing.trocar_filter", "s");
-  });
-  ifPresent(m, "joint_noise_std", [&](const YAML::Node& n) {
-    c.joint_noise_std = readDouble(ctx, n, "sensing.joint_noise_std", "rad");
-  });
-  ifPresent(m, "command_delay", [&](const YAML::Node& n) {
-    c.command_delay = readInt(ctx, n, "sensing.command_delay");
-  });
+  detail::readSettings(ctx, m, "sensing", detail::sensingSettings(), c);
 }
 
 void readDisturbance(const YamlContext& ctx, const YAML::Node& m, DisturbanceConfig& d) {
@@ -344,10 +243,7 @@ void readOutput(const YamlContext& ctx, const YAML::Node& m, OutputConfig& o) {
   ifPresent(m, "height", [&](const YAML::Node& n) { o.height = readInt(ctx, n, "output.height"); });
   ifPresent(m, "fps", [&](const YAML::Node& n) { o.fps = readInt(ctx, n, "output.fps"); });
   ifPresent(m, "camera", [&](const YAML::Node& n) {
-    o.camera = readEnum<CameraView>(ctx, n, "output.camera",
-                                    {{"overview", CameraView::kOverview},
-                                     {"incision", CameraView::kIncision},
-                                     {"free", CameraView::kFree}});
+    o.camera = readEnum<CameraView>(ctx, n, "output.camera", enumChoices<CameraView>());
   });
   ifPresent(m, "free_camera", [&](const YAML::Node& fc) {
     checkKeys(ctx, fc, "output.free_camera", {"lookat", "distance", "azimuth", "elevation"});
@@ -404,18 +300,13 @@ void readPath(const YamlContext& ctx, const YAML::Node& m, const std::string& so
             {"frame", "type", "corner_radius", "points", "file", "entry_depth", "radius", "pitch",
              "turns", "points_per_turn"});
   ifPresent(m, "frame", [&](const YAML::Node& n) {
-    p.frame = readEnum<PathFrame>(ctx, n, "path.frame",
-                                  {{"trocar", PathFrame::kTrocar}, {"world", PathFrame::kWorld}});
+    p.frame = readEnum<PathFrame>(ctx, n, "path.frame", enumChoices<PathFrame>());
   });
   ifPresent(m, "corner_radius", [&](const YAML::Node& n) {
     p.corner_radius = readDouble(ctx, n, "path.corner_radius", "m");
   });
   ifPresent(m, "type", [&](const YAML::Node& n) {
-    p.type = readEnum<PathType>(ctx, n, "path.type",
-                                {{"polyline", PathType::kPolyline},
-                                 {"helix", PathType::kHelix},
-                                 {"circle", PathType::kCircle},
-                                 {"csv", PathType::kCsv}});
+    p.type = readEnum<PathType>(ctx, n, "path.type", enumChoices<PathType>());
   });
 
   // keys of another path type are errors, not silently ignored
@@ -503,15 +394,12 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
   Scenario s;
   ifPresent(root, "name", [&](const YAML::Node& n) { s.name = readString(ctx, n, "name"); });
   ifPresent(root, "mode", [&](const YAML::Node& n) {
-    s.mode = readEnum<Mode>(ctx, n, "mode",
-                            {{"kinematic", Mode::kKinematic}, {"dynamic", Mode::kDynamic}});
+    s.mode = readEnum<Mode>(ctx, n, "mode", enumChoices<Mode>());
   });
   ifPresent(root, "kinematic", [&](const YAML::Node& m) {
     checkKeys(ctx, m, "kinematic", {"integration"});
     ifPresent(m, "integration", [&](const YAML::Node& n) {
-      s.kinematic.integration = readEnum<KinematicIntegration>(
-          ctx, n, "kinematic.integration",
-          {{"pose", KinematicIntegration::kPose}, {"joint", KinematicIntegration::kJoint}});
+      s.kinematic.integration = readEnum<KinematicIntegration>(ctx, n, "kinematic.integration", enumChoices<KinematicIntegration>());
     });
   });
   ifPresent(root, "duration",
@@ -526,10 +414,7 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
       s.physics.timestep = readDouble(ctx, n, "physics.timestep", "s");
     });
     ifPresent(m, "integrator", [&](const YAML::Node& n) {
-      s.physics.integrator = readEnum<PhysicsIntegrator>(
-          ctx, n, "physics.integrator",
-          {{"implicitfast", PhysicsIntegrator::kImplicitFast},
-           {"implicit", PhysicsIntegrator::kImplicit}});
+      s.physics.integrator = readEnum<PhysicsIntegrator>(ctx, n, "physics.integrator", enumChoices<PhysicsIntegrator>());
     });
   });
   ifPresent(root, "robot", [&](const YAML::Node& m) {

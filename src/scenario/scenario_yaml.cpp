@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "settings.hpp"
+
 namespace rcmsim::scenario {
 namespace {
 
@@ -54,32 +56,7 @@ std::string toYaml(const Scenario& s) {
     << "kinematic:\n  integration: " << toString(s.kinematic.integration) << "\n"
     << "duration: " << num(s.duration) << "  # s\n"
     << "seed: " << s.seed << "\n";
-  const ControlConfig& c = s.control;
-  y << "control:\n"
-    << "  period: " << num(c.period) << "  # s\n"
-    << "  lambda: " << num(c.lambda) << "  # 1/s\n"
-    << "  approach_gain: " << num(c.approach_gain) << "  # 1/s\n"
-    << "  entry_alignment_gain: " << num(c.entry_alignment_gain) << "  # 1/s\n"
-    << "  beta: " << num(c.beta) << "  # 1/s\n"
-    << "  v_tissue: " << num(c.v_tissue) << "  # m/s\n"
-    << "  approach_tolerance: " << num(c.approach_tolerance) << "  # m\n"
-    << "  nullspace: " << toString(c.nullspace) << "\n"
-    << "  damping: " << num(c.damping) << "  # m\n"
-    << "  joint_limit_gain: " << num(c.joint_limit_gain) << "  # 1/s\n"
-    << "  limits: " << toString(c.limits) << "\n"
-    << "  max_tip_speed: " << num(c.max_tip_speed) << "  # m/s\n"
-    << "  max_tool_angular_speed: " << num(c.max_tool_angular_speed) << "  # rad/s\n"
-    << "  corner_tolerance: " << num(c.corner_tolerance) << "  # m\n"
-    << "  incision_estimate: " << toString(c.incision_estimate) << "\n"
-    << "  method: " << toString(c.method) << "\n"
-    << "  augmented:\n"
-    << "    k_task: " << num(c.augmentedKTask()) << "  # 1/s\n"
-    << "    k_rcm: " << num(c.augmentedKRcm()) << "  # 1/s\n"
-    << "    damping: " << num(c.augmented_damping) << "  # m\n"
-    << "  weighted:\n"
-    << "    w_rcm: " << num(c.weighted_w_rcm) << "\n"
-    << "    w_path: " << num(c.weighted_w_path) << "\n"
-    << "    damping: " << num(c.weighted_damping) << "  # m\n";
+  detail::writeSettings(y, "control", detail::controlSettings(), s.control);
   y << "physics:\n  timestep: " << num(s.physics.timestep) << "  # s\n"
     << "  integrator: " << toString(s.physics.integrator) << "\n"
     << "  servo_bandwidth: " << num(s.physics.servo_bandwidth) << "  # rad/s\n";
@@ -126,13 +103,7 @@ std::string toYaml(const Scenario& s) {
     << "    azimuth: " << num(o.free_camera.azimuth) << "  # deg\n"
     << "    elevation: " << num(o.free_camera.elevation) << "  # deg\n"
     << "  side_by_side: " << boolean(o.side_by_side) << "\n  log_every: " << o.log_every << "\n";
-  const SensingConfig& n = s.sensing;
-  y << "sensing:\n  trocar_delay: " << num(n.trocar_delay) << "  # s\n"
-    << "  trocar_noise_std: " << num(n.trocar_noise_std) << "  # m\n"
-    << "  trocar_filter: " << num(n.trocar_filter) << "  # s\n"
-    << "  joint_noise_std: " << num(n.joint_noise_std) << "  # rad\n"
-    << "  joint_filter_cutoff: " << num(n.joint_filter_cutoff) << "  # Hz\n"
-    << "  command_delay: " << n.command_delay << "\n";
+  detail::writeSettings(y, "sensing", detail::sensingSettings(), s.sensing);
   const DisturbanceConfig& d = s.disturbance;
   y << "disturbance:\n  trocar_motion:\n    amplitude: " << vec(d.trocar_motion.amplitude) << "  # m\n"
     << "    frequency: " << num(d.trocar_motion.frequency) << "  # Hz\n"

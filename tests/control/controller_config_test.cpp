@@ -30,19 +30,19 @@ TEST(ControllerConfig, DefaultsAreThePapersExperiment) {
 TEST(ControllerConfig, RejectsBadValuesNamingFieldValueAndExpectation) {
   ControllerConfig c;
   c.beta = 3.0;
-  EXPECT_EQ(messageOf(c), "controller.beta: 3 must be < 0 1/s");
+  EXPECT_EQ(messageOf(c), "control.beta: 3 must be < 0 1/s");
   c = ControllerConfig{};
   c.lambda = -1.0;
-  EXPECT_EQ(messageOf(c), "controller.lambda: -1 must be > 0 1/s");
+  EXPECT_EQ(messageOf(c), "control.lambda: -1 must be > 0 1/s");
   c = ControllerConfig{};
   c.v_tissue = 0.0;
-  EXPECT_EQ(messageOf(c), "controller.v_tissue: 0 must be > 0 m/s");
+  EXPECT_EQ(messageOf(c), "control.v_tissue: 0 must be > 0 m/s");
   c = ControllerConfig{};
   c.path_window_segments = 0;
-  EXPECT_EQ(messageOf(c), "controller.path_window_segments: 0 must be >= 1");
+  EXPECT_EQ(messageOf(c), "control.path_window_segments: 0 must be >= 1");
   c = ControllerConfig{};
   c.max_misalignment = 2.0;
-  EXPECT_NE(messageOf(c).find("controller.max_misalignment: 2 must be in (0, 1.5) rad"), std::string::npos);
+  EXPECT_NE(messageOf(c).find("control.max_misalignment: 2 must be in (0, 1.5) rad"), std::string::npos);
 }
 
 }  // namespace

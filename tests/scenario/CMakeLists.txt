@@ -7,3 +7,4 @@ rcmsim_test(scenario_path_points_test path_points_test.cpp LIBS rcmsim::scenario
 rcmsim_test(scenario_path_csv_test path_csv_test.cpp LIBS rcmsim::scenario)
 rcmsim_test(scenario_arm_check_test arm_check_test.cpp LIBS rcmsim::scenario rcmsim::description)
 rcmsim_test(scenario_yaml_test scenario_yaml_test.cpp LIBS rcmsim::scenario)
+rcmsim_test(scenario_settings_table_test settings_table_test.cpp LIBS rcmsim::scenario)
