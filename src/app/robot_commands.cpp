@@ -93,8 +93,8 @@ int infoCommand(const Args& raw) {
   }
   if (a.has("--settings")) {
     // the settings declared in the table: key, unit, default, range and meaning
-    for (const char* section : {"control", "sensing"}) {
-      std::printf("### `%s`\n\n%s\n", section, scenario::settingsMarkdown(section).c_str());
+    for (const std::string& section : scenario::settingsSections()) {
+      std::printf("### `%s`\n\n%s\n", section.c_str(), scenario::settingsMarkdown(section).c_str());
     }
     return 0;
   }

@@ -37,11 +37,7 @@ void Scenario::validate() const {
   detail::checkSettings(c, "control", detail::controlSettings(), control, control.period);
 
   // physics: the control period is a whole number of MuJoCo steps
-  c.positive("physics.timestep", physics.timestep, "s");
-  if (physics.timestep > 0.01) {
-    c.fail("physics.timestep", formatNumber(physics.timestep) + " must be <= 0.01 s (MuJoCo's step)");
-  }
-  c.positive("physics.servo_bandwidth", physics.servo_bandwidth, "rad/s");
+  detail::checkSettings(c, "physics", detail::physicsSettings(), physics, control.period);
   if (physics.timestep > 0.0 && physics.servo_bandwidth * physics.timestep > 10.0 + 1e-12) {
     c.fail("physics.servo_bandwidth",
            formatNumber(physics.servo_bandwidth) + " rad/s must be <= 10 / physics.timestep = " +
@@ -73,26 +69,17 @@ void Scenario::validate() const {
   c.finiteVector("tool.mount.xyz", tool.mount.xyz, "m");
   c.finiteVector("tool.mount.rpy", tool.mount.rpy, "rad");
 
-  c.positive("tool.length", tool.length, "m");
-  c.positive("tool.radius", tool.radius, "m");
+  detail::checkSettings(c, "tool", detail::toolSettings(), tool, control.period);
   if (!(tool.radius < tool.length)) {
     c.fail("tool.radius", formatNumber(tool.radius) + " must be < tool.length " +
                               formatNumber(tool.length) + " m");
   }
 
   // trocar
-  c.finiteVector("trocar.position", trocar.position, "m");
-  c.finiteVector("trocar.normal", trocar.normal, "1");
+  detail::checkSettings(c, "trocar", detail::trocarSettings(), trocar, control.period);
   if (!(trocar.normal.norm() > 1e-9)) {
     c.fail("trocar.normal", detail::formatVector(trocar.normal) + " must be a non-zero vector");
   }
-  c.positive("trocar.stiffness", trocar.stiffness, "N/m");
-  c.nonNegative("trocar.damping", trocar.damping, "N s/m");
-  c.nonNegative("trocar.clearance", trocar.clearance, "m");
-  if (trocar.normal_stiffness)
-    c.positive("trocar.normal_stiffness", *trocar.normal_stiffness, "N/m");
-  if (trocar.normal_damping)
-    c.nonNegative("trocar.normal_damping", *trocar.normal_damping, "N s/m");
 
   // disturbances and sensing (docs/disturbances.md)
   c.inRange("robot.joint_friction", robot.joint_friction_all, 0.0, 50.0, "N m");
@@ -100,19 +87,8 @@ void Scenario::validate() const {
     c.inRange("robot.joint_friction[" + std::to_string(i) + "]", robot.joint_friction[i], 0.0,
               50.0, "N m");
   }
-  for (int i = 0; i < 3; ++i) {
-    const std::string k = "[" + std::to_string(i) + "]";
-    c.inRange("disturbance.trocar_motion.amplitude" + k, disturbance.trocar_motion.amplitude[i],
-              -0.05, 0.05, "m");
-    c.inRange("disturbance.registration_error" + k, disturbance.registration_error[i], -0.05,
-              0.05, "m");
-  }
-  c.positive("disturbance.trocar_motion.frequency", disturbance.trocar_motion.frequency, "Hz");
-  if (disturbance.trocar_motion.frequency > 5.0) {
-    c.fail("disturbance.trocar_motion.frequency",
-           formatNumber(disturbance.trocar_motion.frequency) + " must be in (0, 5] Hz");
-  }
-  c.finite("disturbance.trocar_motion.phase", disturbance.trocar_motion.phase, "rad");
+  detail::checkSettings(c, "disturbance", detail::disturbanceSettings(), disturbance,
+                        control.period);
   detail::checkSettings(c, "sensing", detail::sensingSettings(), sensing, control.period);
   {
     const double n = sensing.trocar_delay / control.period;
@@ -149,41 +125,13 @@ void Scenario::validate() const {
     measuredOnly("sensing.trocar_noise_std", sensing.trocar_noise_std != 0.0);
   }
 
-  c.positive("watchdog.rcm_error_limit", watchdog.rcm_error_limit, "m");
-  c.positive("watchdog.trocar_force_limit", watchdog.trocar_force_limit, "N");
+  detail::checkSettings(c, "watchdog", detail::watchdogSettings(), watchdog, control.period);
 
   // output
-  c.evenPixels("output.width", output.width);
-  c.evenPixels("output.height", output.height);
-  if (output.fps < 1 || output.fps > 240) {
-    c.fail("output.fps", std::to_string(output.fps) + " must be in [1, 240] frames per second");
-  }
-  if (output.log_every < 1) {
-    c.fail("output.log_every", std::to_string(output.log_every) + " must be >= 1 control steps");
-  }
-  c.finiteVector("output.free_camera.lookat", output.free_camera.lookat, "m");
-  c.positive("output.free_camera.distance", output.free_camera.distance, "m");
-  c.finite("output.free_camera.azimuth", output.free_camera.azimuth, "deg");
-  c.inRange("output.free_camera.elevation", output.free_camera.elevation, -90.0, 90.0, "deg");
+  detail::checkSettings(c, "output", detail::outputSettings(), output, control.period);
 
   // expect thresholds
-  const auto threshold = [&](const char* key, const std::optional<double>& v, const char* unit) {
-    if (v) c.nonNegative(std::string("expect.") + key, *v, unit);
-  };
-  threshold("rcm_error_max", expect.rcm_error_max, "m");
-  threshold("rcm_error_rms", expect.rcm_error_rms, "m");
-  threshold("path_error_rms", expect.path_error_rms, "m");
-  threshold("path_error_std", expect.path_error_std, "m");
-  threshold("path_error_max", expect.path_error_max, "m");
-  threshold("trocar_force_max", expect.trocar_force_max, "N");
-  threshold("rcm_error_trocar_max", expect.rcm_error_trocar_max, "m");
-  if (expect.rcm_drift_slope_max) {
-    c.finite("expect.rcm_drift_slope_max", *expect.rcm_drift_slope_max, "m/s");
-  }
-  threshold("rcm_drift_ratio_max", expect.rcm_drift_ratio_max, "(ratio)");
-  if (expect.path_progress_min) {
-    c.inRange("expect.path_progress_min", *expect.path_progress_min, 0.0, 1.0, "(fraction)");
-  }
+  detail::checkSettings(c, "expect", detail::expectSettings(), expect, control.period);
 
   // path: generator parameters, then the geometry of the resulting polyline
   c.nonNegative("path.corner_radius", path.corner_radius, "m");

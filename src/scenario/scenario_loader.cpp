@@ -162,13 +162,6 @@ void checkJointCount(const YamlContext& ctx, const YAML::Node& n, const std::str
 template <typename F>
 void ifPresent(const YAML::Node& map, const char* key, F&& read);
 
-void readPose(const YamlContext& ctx, const YAML::Node& m, const std::string& key, PoseConfig& p) {
-  if (!m.IsMap()) ctx.fail(key, "expected a map {xyz: [x, y, z] (m), rpy: [r, p, y] (rad)}", m);
-  checkKeys(ctx, m, key, {"xyz", "rpy"});
-  ifPresent(m, "xyz", [&](const YAML::Node& n) { p.xyz = readVector3(ctx, n, key + ".xyz", "m"); });
-  ifPresent(m, "rpy", [&](const YAML::Node& n) { p.rpy = readVector3(ctx, n, key + ".rpy", "rad"); });
-}
-
 template <typename F>
 void ifPresent(const YAML::Node& map, const char* key, F&& read) {
   const YAML::Node n = map[key];
@@ -184,114 +177,19 @@ void readSensing(const YamlContext& ctx, const YAML::Node& m, SensingConfig& c) 
 }
 
 void readDisturbance(const YamlContext& ctx, const YAML::Node& m, DisturbanceConfig& d) {
-  checkKeys(ctx, m, "disturbance", {"trocar_motion", "registration_error"});
-  ifPresent(m, "trocar_motion", [&](const YAML::Node& tm) {
-    checkKeys(ctx, tm, "disturbance.trocar_motion", {"amplitude", "frequency", "phase"});
-    ifPresent(tm, "amplitude", [&](const YAML::Node& n) {
-      d.trocar_motion.amplitude = readVector3(ctx, n, "disturbance.trocar_motion.amplitude", "m");
-    });
-    ifPresent(tm, "frequency", [&](const YAML::Node& n) {
-      d.trocar_motion.frequency = readDouble(ctx, n, "disturbance.trocar_motion.frequency", "Hz");
-    });
-    ifPresent(tm, "phase", [&](const YAML::Node& n) {
-      d.trocar_motion.phase = readDouble(ctx, n, "disturbance.trocar_motion.phase", "rad");
-    });
-  });
-  ifPresent(m, "registration_error", [&](const YAML::Node& n) {
-    d.registration_error = readVector3(ctx, n, "disturbance.registration_error", "m");
-  });
+  detail::readSettings(ctx, m, "disturbance", detail::disturbanceSettings(), d);
 }
 
 void readTrocar(const YamlContext& ctx, const YAML::Node& m, TrocarConfig& t) {
-  checkKeys(ctx, m, "trocar",
-            {"position", "normal", "stiffness", "damping", "clearance", "normal_stiffness",
-             "normal_damping"});
-  ifPresent(m, "position",
-            [&](const YAML::Node& n) { t.position = readVector3(ctx, n, "trocar.position", "m"); });
-  ifPresent(m, "normal", [&](const YAML::Node& n) {
-    t.normal = readVector3(ctx, n, "trocar.normal", "1");
-    if (!(t.normal.norm() > 1e-9)) {
-      ctx.fail("trocar.normal", "[0, 0, 0] must be a non-zero vector (it is normalised on load)",
-               n);
-    }
-    t.normal.normalize();
-  });
-  ifPresent(m, "stiffness", [&](const YAML::Node& n) {
-    t.stiffness = readDouble(ctx, n, "trocar.stiffness", "N/m");
-  });
-  ifPresent(m, "damping", [&](const YAML::Node& n) {
-    t.damping = readDouble(ctx, n, "trocar.damping", "N s/m");
-  });
-  ifPresent(m, "clearance", [&](const YAML::Node& n) {
-    t.clearance = readDouble(ctx, n, "trocar.clearance", "m");
-  });
-  ifPresent(m, "normal_stiffness", [&](const YAML::Node& n) {
-    t.normal_stiffness = readDouble(ctx, n, "trocar.normal_stiffness", "N/m");
-  });
-  ifPresent(m, "normal_damping", [&](const YAML::Node& n) {
-    t.normal_damping = readDouble(ctx, n, "trocar.normal_damping", "N s/m");
-  });
+  detail::readSettings(ctx, m, "trocar", detail::trocarSettings(), t);
 }
 
 void readOutput(const YamlContext& ctx, const YAML::Node& m, OutputConfig& o) {
-  checkKeys(ctx, m, "output",
-            {"video", "plots", "width", "height", "fps", "camera", "free_camera", "side_by_side",
-             "log_every"});
-  ifPresent(m, "video", [&](const YAML::Node& n) { o.video = readBool(ctx, n, "output.video"); });
-  ifPresent(m, "plots", [&](const YAML::Node& n) { o.plots = readBool(ctx, n, "output.plots"); });
-  ifPresent(m, "width", [&](const YAML::Node& n) { o.width = readInt(ctx, n, "output.width"); });
-  ifPresent(m, "height", [&](const YAML::Node& n) { o.height = readInt(ctx, n, "output.height"); });
-  ifPresent(m, "fps", [&](const YAML::Node& n) { o.fps = readInt(ctx, n, "output.fps"); });
-  ifPresent(m, "camera", [&](const YAML::Node& n) {
-    o.camera = readEnum<CameraView>(ctx, n, "output.camera", enumChoices<CameraView>());
-  });
-  ifPresent(m, "free_camera", [&](const YAML::Node& fc) {
-    checkKeys(ctx, fc, "output.free_camera", {"lookat", "distance", "azimuth", "elevation"});
-    FreeCameraConfig& f = o.free_camera;
-    ifPresent(fc, "lookat", [&](const YAML::Node& n) {
-      f.lookat = readVector3(ctx, n, "output.free_camera.lookat", "m");
-    });
-    ifPresent(fc, "distance", [&](const YAML::Node& n) {
-      f.distance = readDouble(ctx, n, "output.free_camera.distance", "m");
-    });
-    ifPresent(fc, "azimuth", [&](const YAML::Node& n) {
-      f.azimuth = readDouble(ctx, n, "output.free_camera.azimuth", "deg");
-    });
-    ifPresent(fc, "elevation", [&](const YAML::Node& n) {
-      f.elevation = readDouble(ctx, n, "output.free_camera.elevation", "deg");
-    });
-  });
-  ifPresent(m, "side_by_side",
-            [&](const YAML::Node& n) { o.side_by_side = readBool(ctx, n, "output.side_by_side"); });
-  ifPresent(m, "log_every",
-            [&](const YAML::Node& n) { o.log_every = readInt(ctx, n, "output.log_every"); });
+  detail::readSettings(ctx, m, "output", detail::outputSettings(), o);
 }
 
 void readExpect(const YamlContext& ctx, const YAML::Node& m, ExpectConfig& e) {
-  const std::vector<std::pair<const char*, std::optional<double>*>> fields = {
-      {"rcm_error_max", &e.rcm_error_max},        {"rcm_error_rms", &e.rcm_error_rms},
-      {"path_error_rms", &e.path_error_rms},      {"path_error_std", &e.path_error_std},
-      {"path_error_max", &e.path_error_max},      {"trocar_force_max", &e.trocar_force_max},
-      {"path_progress_min", &e.path_progress_min},
-      {"rcm_error_trocar_max", &e.rcm_error_trocar_max},
-      {"rcm_drift_slope_max", &e.rcm_drift_slope_max},
-      {"rcm_drift_ratio_max", &e.rcm_drift_ratio_max}};
-  std::vector<std::string> names;
-  for (const auto& f : fields) names.emplace_back(f.first);
-  names.emplace_back("admissible");
-  checkKeys(ctx, m, "expect", names);
-  ifPresent(m, "admissible",
-            [&](const YAML::Node& n) { e.admissible = readBool(ctx, n, "expect.admissible"); });
-  for (const auto& f : fields) {
-    const std::string key = f.first;
-    const char* unit = key == "trocar_force_max"      ? "N"
-                       : key == "path_progress_min"   ? "fraction"
-                       : key == "rcm_drift_slope_max" ? "m/s"
-                       : key == "rcm_drift_ratio_max" ? "ratio"
-                                                      : "m";
-    ifPresent(m, f.first,
-              [&](const YAML::Node& n) { *f.second = readDouble(ctx, n, "expect." + key, unit); });
-  }
+  detail::readSettings(ctx, m, "expect", detail::expectSettings(), e);
 }
 
 void readPath(const YamlContext& ctx, const YAML::Node& m, const std::string& source,
@@ -397,25 +295,13 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
     s.mode = readEnum<Mode>(ctx, n, "mode", enumChoices<Mode>());
   });
   ifPresent(root, "kinematic", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "kinematic", {"integration"});
-    ifPresent(m, "integration", [&](const YAML::Node& n) {
-      s.kinematic.integration = readEnum<KinematicIntegration>(ctx, n, "kinematic.integration", enumChoices<KinematicIntegration>());
-    });
+    detail::readSettings(ctx, m, "kinematic", detail::kinematicSettings(), s.kinematic);
   });
   ifPresent(root, "duration",
             [&](const YAML::Node& n) { s.duration = readDouble(ctx, n, "duration", "s"); });
   ifPresent(root, "control", [&](const YAML::Node& m) { readControl(ctx, m, s.control); });
   ifPresent(root, "physics", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "physics", {"timestep", "integrator", "servo_bandwidth"});
-    ifPresent(m, "servo_bandwidth", [&](const YAML::Node& n) {
-      s.physics.servo_bandwidth = readDouble(ctx, n, "physics.servo_bandwidth", "rad/s");
-    });
-    ifPresent(m, "timestep", [&](const YAML::Node& n) {
-      s.physics.timestep = readDouble(ctx, n, "physics.timestep", "s");
-    });
-    ifPresent(m, "integrator", [&](const YAML::Node& n) {
-      s.physics.integrator = readEnum<PhysicsIntegrator>(ctx, n, "physics.integrator", enumChoices<PhysicsIntegrator>());
-    });
+    detail::readSettings(ctx, m, "physics", detail::physicsSettings(), s.physics);
   });
   ifPresent(root, "robot", [&](const YAML::Node& m) {
     checkKeys(ctx, m, "robot",
@@ -445,7 +331,7 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
         s.robot.package_path_resolved.push_back(relativeToScenario(d));
       }
     });
-    ifPresent(m, "base_pose", [&](const YAML::Node& n) { readPose(ctx, n, "robot.base_pose", s.robot.base_pose); });
+    ifPresent(m, "base_pose", [&](const YAML::Node& n) { detail::readPose(ctx, n, "robot.base_pose", s.robot.base_pose.xyz, s.robot.base_pose.rpy); });
     ifPresent(m, "joint_friction", [&](const YAML::Node& n) {
       if (n.IsScalar()) {
         s.robot.joint_friction_all = readDouble(ctx, n, "robot.joint_friction", "N m");
@@ -493,25 +379,14 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
     }
   });
   ifPresent(root, "tool", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "tool", {"length", "radius", "mount"});
-    ifPresent(m, "mount", [&](const YAML::Node& n) { readPose(ctx, n, "tool.mount", s.tool.mount); });
-    ifPresent(m, "length",
-              [&](const YAML::Node& n) { s.tool.length = readDouble(ctx, n, "tool.length", "m"); });
-    ifPresent(m, "radius",
-              [&](const YAML::Node& n) { s.tool.radius = readDouble(ctx, n, "tool.radius", "m"); });
+    detail::readSettings(ctx, m, "tool", detail::toolSettings(), s.tool);
   });
   ifPresent(root, "trocar", [&](const YAML::Node& m) { readTrocar(ctx, m, s.trocar); });
   const YAML::Node path = root["path"];
   if (!path.IsDefined()) ctx.fail("path", "missing: every scenario needs a path section", root);
   readPath(ctx, path, ctx.source, s.path);
   ifPresent(root, "watchdog", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "watchdog", {"rcm_error_limit", "trocar_force_limit"});
-    ifPresent(m, "rcm_error_limit", [&](const YAML::Node& n) {
-      s.watchdog.rcm_error_limit = readDouble(ctx, n, "watchdog.rcm_error_limit", "m");
-    });
-    ifPresent(m, "trocar_force_limit", [&](const YAML::Node& n) {
-      s.watchdog.trocar_force_limit = readDouble(ctx, n, "watchdog.trocar_force_limit", "N");
-    });
+    detail::readSettings(ctx, m, "watchdog", detail::watchdogSettings(), s.watchdog);
   });
   ifPresent(root, "output", [&](const YAML::Node& m) { readOutput(ctx, m, s.output); });
   ifPresent(root, "sensing", [&](const YAML::Node& m) { readSensing(ctx, m, s.sensing); });

@@ -25,8 +25,6 @@ std::string joints(const control::JointVector& q) {
   return s + "]";
 }
 
-const char* boolean(bool b) { return b ? "true" : "false"; }
-
 std::string pose(const PoseConfig& p) { return "{xyz: " + vec(p.xyz) + ", rpy: " + vec(p.rpy) + "}"; }
 
 std::string absolutePath(const std::string& p) {
@@ -52,14 +50,12 @@ std::string toYaml(const Scenario& s) {
     << "# from: " << s.source << "\n";
   for (const auto& o : s.overrides) y << "# --param " << o.key << "=" << o.value << "\n";
   y << "name: " << s.name << "\n"
-    << "mode: " << toString(s.mode) << "\n"
-    << "kinematic:\n  integration: " << toString(s.kinematic.integration) << "\n"
-    << "duration: " << num(s.duration) << "  # s\n"
+    << "mode: " << toString(s.mode) << "\n";
+  detail::writeSettings(y, "kinematic", detail::kinematicSettings(), s.kinematic);
+  y << "duration: " << num(s.duration) << "  # s\n"
     << "seed: " << s.seed << "\n";
   detail::writeSettings(y, "control", detail::controlSettings(), s.control);
-  y << "physics:\n  timestep: " << num(s.physics.timestep) << "  # s\n"
-    << "  integrator: " << toString(s.physics.integrator) << "\n"
-    << "  servo_bandwidth: " << num(s.physics.servo_bandwidth) << "  # rad/s\n";
+  detail::writeSettings(y, "physics", detail::physicsSettings(), s.physics);
   const RobotConfig& r = s.robot;
   y << "robot:\n";
   // paths absolute, so that the file runs from the run folder
@@ -82,33 +78,12 @@ std::string toYaml(const Scenario& s) {
   }
   y << "  joint_friction: "
     << (r.joint_friction.size() > 0 ? joints(r.joint_friction) : num(r.joint_friction_all)) << "  # N m\n";
-  y << "tool:\n  length: " << num(s.tool.length) << "  # m\n  radius: " << num(s.tool.radius) << "  # m\n"
-    << "  mount: " << pose(s.tool.mount) << "  # m, rad\n";
-  const TrocarConfig& t = s.trocar;
-  y << "trocar:\n  position: " << vec(t.position) << "  # m, world\n"
-    << "  normal: " << vec(t.normal) << "\n"
-    << "  stiffness: " << num(t.stiffness) << "  # N/m\n"
-    << "  damping: " << num(t.damping) << "  # N s/m\n"
-    << "  clearance: " << num(t.clearance) << "  # m\n"
-    << "  normal_stiffness: " << num(t.normalStiffness()) << "  # N/m\n"
-    << "  normal_damping: " << num(t.normalDamping()) << "  # N s/m\n";
-  y << "watchdog:\n  rcm_error_limit: " << num(s.watchdog.rcm_error_limit) << "  # m\n"
-    << "  trocar_force_limit: " << num(s.watchdog.trocar_force_limit) << "  # N\n";
-  const OutputConfig& o = s.output;
-  y << "output:\n  video: " << boolean(o.video) << "\n  plots: " << boolean(o.plots) << "\n"
-    << "  width: " << o.width << "  # px\n  height: " << o.height << "  # px\n  fps: " << o.fps << "\n"
-    << "  camera: " << toString(o.camera) << "\n"
-    << "  free_camera:\n    lookat: " << vec(o.free_camera.lookat) << "  # m\n"
-    << "    distance: " << num(o.free_camera.distance) << "  # m\n"
-    << "    azimuth: " << num(o.free_camera.azimuth) << "  # deg\n"
-    << "    elevation: " << num(o.free_camera.elevation) << "  # deg\n"
-    << "  side_by_side: " << boolean(o.side_by_side) << "\n  log_every: " << o.log_every << "\n";
+  detail::writeSettings(y, "tool", detail::toolSettings(), s.tool);
+  detail::writeSettings(y, "trocar", detail::trocarSettings(), s.trocar);
+  detail::writeSettings(y, "watchdog", detail::watchdogSettings(), s.watchdog);
+  detail::writeSettings(y, "output", detail::outputSettings(), s.output);
   detail::writeSettings(y, "sensing", detail::sensingSettings(), s.sensing);
-  const DisturbanceConfig& d = s.disturbance;
-  y << "disturbance:\n  trocar_motion:\n    amplitude: " << vec(d.trocar_motion.amplitude) << "  # m\n"
-    << "    frequency: " << num(d.trocar_motion.frequency) << "  # Hz\n"
-    << "    phase: " << num(d.trocar_motion.phase) << "  # rad\n"
-    << "  registration_error: " << vec(d.registration_error) << "  # m\n";
+  detail::writeSettings(y, "disturbance", detail::disturbanceSettings(), s.disturbance);
   const PathConfig& p = s.path;
   y << "path:\n  frame: " << toString(p.frame) << "\n  type: " << toString(p.type) << "\n"
     << "  corner_radius: " << num(p.corner_radius) << "  # m\n";
@@ -125,23 +100,7 @@ std::string toYaml(const Scenario& s) {
     if (p.type == PathType::kHelix) y << "  pitch: " << num(p.helix.pitch) << "  # m per turn\n";
     y << "  turns: " << num(p.helix.turns) << "\n  points_per_turn: " << p.helix.points_per_turn << "\n";
   }
-  const ExpectConfig& e = s.expect;
-  std::ostringstream ex;
-  auto opt = [&](const char* key, const std::optional<double>& v, const char* unit) {
-    if (v) ex << "  " << key << ": " << num(*v) << (unit[0] ? std::string("  # ") + unit : "") << "\n";
-  };
-  opt("rcm_error_max", e.rcm_error_max, "m");
-  opt("rcm_error_rms", e.rcm_error_rms, "m");
-  opt("path_error_rms", e.path_error_rms, "m");
-  opt("path_error_std", e.path_error_std, "m");
-  opt("path_error_max", e.path_error_max, "m");
-  opt("trocar_force_max", e.trocar_force_max, "N");
-  opt("rcm_error_trocar_max", e.rcm_error_trocar_max, "m");
-  opt("path_progress_min", e.path_progress_min, "");
-  if (e.admissible) ex << "  admissible: " << boolean(*e.admissible) << "\n";
-  opt("rcm_drift_slope_max", e.rcm_drift_slope_max, "m/s");
-  opt("rcm_drift_ratio_max", e.rcm_drift_ratio_max, "");
-  if (!ex.str().empty()) y << "expect:\n" << ex.str();
+  detail::writeSettings(y, "expect", detail::expectSettings(), s.expect);
   return y.str();
 }
 

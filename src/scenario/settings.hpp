@@ -28,6 +28,9 @@ struct Rule {
     kOpenClosed,   ///< in (a, b]
     kEulerStable,  ///< |x| * control.period <= 2
     kIntRange,     ///< an integer in [a, b]
+    kFinite,       ///< a finite number
+    kEvenPixels,   ///< an even integer in [16, 4096]
+    kIntAtLeast,   ///< an integer >= a
   } kind;
   double a{0.0};
   double b{0.0};
@@ -40,7 +43,12 @@ struct Setting {
   std::string unit;  ///< SI unit of messages, YAML comments and docs ("" none)
   std::string doc;   ///< one line
   std::vector<Rule> rules;
-  bool comment_unit{true};  ///< the YAML line gets "# unit"
+  bool comment_unit{true};  ///< the YAML line gets "# unit" (or "# comment")
+  std::string comment;      ///< the YAML comment when it is not the unit ("m, world")
+  bool written_unset{true};  ///< an unset optional is written (as the value used); else left out
+  std::function<bool(const C&)> is_set;  ///< optional settings: set in the file (else always)
+  std::string doc_unit;  ///< the docs' unit column when it is not `unit` ("bool")
+  int components{1};  ///< 3 for a vector: the rules apply to each component, key[i]
   std::string default_doc;  ///< the default in the docs when it is not a value ("`-beta`")
   std::string choices;      ///< an enum's names ("`analytic` or `svd`"); empty otherwise
   /// reads the node into the member (full_key names it in messages)
@@ -49,12 +57,23 @@ struct Setting {
   std::function<std::string(const C&)> text;
   /// the member as a number for the rules (nullopt: not set, or not a number)
   std::function<std::optional<double>(const C&)> number;
+  /// a vector's component i for the rules
+  std::function<std::optional<double>(const C&, int)> component;
 };
 
 /// The `control` section's settings, in the order the scenario YAML writes them.
 const std::vector<Setting<ControlConfig>>& controlSettings();
 /// The `sensing` section's settings.
 const std::vector<Setting<SensingConfig>>& sensingSettings();
+/// The other sections declared in the table.
+const std::vector<Setting<KinematicConfig>>& kinematicSettings();
+const std::vector<Setting<PhysicsConfig>>& physicsSettings();
+const std::vector<Setting<ToolConfig>>& toolSettings();
+const std::vector<Setting<TrocarConfig>>& trocarSettings();
+const std::vector<Setting<WatchdogConfig>>& watchdogSettings();
+const std::vector<Setting<OutputConfig>>& outputSettings();
+const std::vector<Setting<DisturbanceConfig>>& disturbanceSettings();
+const std::vector<Setting<ExpectConfig>>& expectSettings();
 
 /// The YAML text of a number (shortest round trip).
 std::string yamlNumber(double v);
@@ -98,9 +117,11 @@ template <typename C>
 void checkSettings(const Checker& check, const std::string& section,
                    const std::vector<Setting<C>>& settings, const C& c, double period) {
   for (const Setting<C>& s : settings) {
-    const std::optional<double> v = s.number(c);
+    for (int i = 0; i < s.components; ++i) {
+    const std::optional<double> v = s.components == 1 ? s.number(c) : s.component(c, i);
     if (!v) continue;
-    const std::string key = section + "." + s.key;
+    const std::string key =
+        section + "." + s.key + (s.components == 1 ? "" : "[" + std::to_string(i) + "]");
     for (const Rule& r : s.rules) {
       switch (r.kind) {
         case Rule::kPositive: check.positive(key, *v, s.unit); break;
@@ -116,7 +137,16 @@ void checkSettings(const Checker& check, const std::string& section,
                                 ", " + formatNumber(r.b) + "]" + (s.unit.empty() ? "" : " " + s.unit));
           }
           break;
+        case Rule::kFinite: check.finite(key, *v, s.unit); break;
+        case Rule::kEvenPixels: check.evenPixels(key, static_cast<int>(*v)); break;
+        case Rule::kIntAtLeast:
+          if (*v < r.a) {
+            check.fail(key, formatNumber(*v) + " must be >= " + formatNumber(r.a) +
+                                (s.unit.empty() ? "" : " " + s.unit));
+          }
+          break;
       }
+    }
     }
   }
 }
@@ -125,9 +155,13 @@ void checkSettings(const Checker& check, const std::string& section,
 template <typename C>
 void writeSettings(std::ostream& y, const std::string& section,
                    const std::vector<Setting<C>>& settings, const C& c) {
+  bool any = false;
+  for (const Setting<C>& s : settings) any = any || s.written_unset || !s.is_set || s.is_set(c);
+  if (!any) return;  // a section of optional keys none of which is set
   y << section << ":\n";
   std::string open;  // the subsection being written
   for (const Setting<C>& s : settings) {
+    if (!s.written_unset && s.is_set && !s.is_set(c)) continue;
     const auto dot = s.key.find('.');
     std::string name = s.key;
     std::string indent = "  ";
@@ -141,7 +175,11 @@ void writeSettings(std::ostream& y, const std::string& section,
       open.clear();
     }
     y << indent << name << ": " << s.text(c);
-    if (s.comment_unit && !s.unit.empty()) y << "  # " << s.unit;
+    if (!s.comment.empty()) {
+      y << "  # " << s.comment;
+    } else if (s.comment_unit && !s.unit.empty()) {
+      y << "  # " << s.unit;
+    }
     y << "\n";
   }
 }

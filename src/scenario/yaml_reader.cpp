@@ -201,4 +201,12 @@ std::string enumMismatch(const std::string& value, const std::vector<std::string
   return message;
 }
 
+void readPose(const YamlContext& ctx, const YAML::Node& m, const std::string& key,
+              Eigen::Vector3d& xyz, Eigen::Vector3d& rpy) {
+  if (!m.IsMap()) ctx.fail(key, "expected a map {xyz: [x, y, z] (m), rpy: [r, p, y] (rad)}", m);
+  checkKeys(ctx, m, key, {"xyz", "rpy"});
+  if (m["xyz"].IsDefined()) xyz = readVector3(ctx, m["xyz"], key + ".xyz", "m");
+  if (m["rpy"].IsDefined()) rpy = readVector3(ctx, m["rpy"], key + ".rpy", "rad");
+}
+
 }  // namespace rcmsim::scenario::detail

@@ -45,6 +45,10 @@ std::vector<double> readNumbers(const YamlContext& ctx, const YAML::Node& node,
 Eigen::Vector3d readVector3(const YamlContext& ctx, const YAML::Node& node, const std::string& key,
                             const std::string& unit);
 
+/// A pose {xyz: [x, y, z] (m), rpy: [r, p, y] (rad)}: the keys given replace xyz and rpy.
+void readPose(const YamlContext& ctx, const YAML::Node& m, const std::string& key,
+              Eigen::Vector3d& xyz, Eigen::Vector3d& rpy);
+
 /// A string that must be one of the names in `choices`, mapped to its value.
 template <typename E>
 E readEnum(const YamlContext& ctx, const YAML::Node& node, const std::string& key,

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -31,7 +32,8 @@ std::string docsBlock(const std::string& section) {
 }
 
 TEST(SettingsTable, TheDocsKeyTablesAreTheTables) {
-  for (const char* section : {"control", "sensing"}) {
+  EXPECT_EQ(settingsSections().size(), 10u);
+  for (const std::string& section : settingsSections()) {
     SCOPED_TRACE(section);
     // `rcmsim info --settings` prints the same text: paste it between the markers
     EXPECT_EQ(docsBlock(section), settingsMarkdown(section));
@@ -42,14 +44,21 @@ TEST(SettingsTable, EveryRuleRefusesAValueThatBreaksIt) {
   const double period = 0.001;
   int checked = 0;
   for (const SettingInfo& s : settingsTable()) {
-    if (s.unit == "enum" || s.range.empty()) continue;
+    // enums, and numbers only required to be finite (the reader refuses NaN and inf anywhere)
+    if (s.unit == "enum" || s.range.empty() || s.range == "finite") continue;
     // one value outside the first rule of each setting
     std::string bad;
     const std::string& r = s.range;
     if (r.rfind("> 0", 0) == 0 || r.rfind(">= 0", 0) == 0) bad = "-1";
     else if (r.rfind("< 0", 0) == 0) bad = "1";
-    else if (r.rfind("[", 0) == 0 || r.rfind("(", 0) == 0) bad = "2";
+    else if (r.rfind("[", 0) == 0 || r.rfind("(", 0) == 0) {
+      // above the range's upper bound
+      const double hi = std::stod(r.substr(r.find(", ") + 2));
+      bad = std::to_string(hi + 1.0 + std::abs(hi));
+    }
+    else if (r.rfind("integer >=", 0) == 0) bad = "0";
     else if (r.rfind("integer", 0) == 0) bad = "100000";
+    else if (r.rfind("even", 0) == 0) bad = "17";
     ASSERT_FALSE(bad.empty()) << s.key << ": " << r;
     SCOPED_TRACE(s.key + "=" + bad);
     try {
@@ -81,6 +90,7 @@ TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
     SCOPED_TRACE(s.key);
     // a default given explicitly is accepted (derived defaults such as `-beta` are not values)
     if (s.default_text.find('`') != std::string::npos && s.unit != "enum") continue;
+    if (s.default_text == "unset") continue;  // an optional threshold
     std::string v = s.default_text;
     if (s.unit == "enum") v = v.substr(1, v.size() - 2);
     EXPECT_NO_THROW(loadScenarioFromString(kMinimal, "t.yaml", {{s.key, v}}));

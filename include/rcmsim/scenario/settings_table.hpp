@@ -16,12 +16,15 @@ struct SettingInfo {
   std::string doc;           ///< one line: what it is
 };
 
-/// Every setting declared in a table, in the order the scenario YAML writes them: today the
-/// `control` and `sensing` sections. Other sections still have their own hand-written loader,
-/// checks and YAML.
+/// Every setting declared in a table, in the order the scenario YAML writes them: the sections
+/// kinematic, control, physics, tool, trocar, watchdog, output, sensing, disturbance and expect.
+/// The top-level keys, `robot` and `path` still have their own hand-written loader, checks and
+/// YAML.
 std::vector<SettingInfo> settingsTable();
+/// The sections of settingsTable(), in its order.
+std::vector<std::string> settingsSections();
 
-/// The markdown key table of one section ("control", "sensing"), as docs/scenario-format.md
+/// The markdown key table of one section ("control", "output.free_camera" rows included), as docs/scenario-format.md
 /// holds it between `<!-- settings:SECTION -->` and `<!-- /settings -->` (a test compares them).
 std::string settingsMarkdown(const std::string& section);
 
