@@ -17,25 +17,16 @@ control::ControllerConfig controllerConfigFor(const scenario::Scenario& s, const
   c.beta = s.control.beta;
   c.v_tissue = s.control.v_tissue;
   c.approach_tolerance = s.control.approach_tolerance;
-  c.null_space = s.control.nullspace == scenario::NullspaceMethod::kSvd
-                     ? control::NullSpaceMethod::Svd
-                     : control::NullSpaceMethod::Analytic;
+  c.null_space = s.control.nullspace;
   c.dls_max_damping = s.control.damping;
   c.joint_limit_gain = s.control.joint_limit_gain;
-  c.limit_mode = s.control.limits == scenario::LimitsMode::kEnforce ? control::LimitMode::Enforce
-                                                                    : control::LimitMode::Report;
+  c.limit_mode = s.control.limits;
   c.limits = control::commandLimitsFor(robot.arm, robot.acceleration_limits, robot.jerk_limits);
   c.period = s.control.period;
   c.max_tip_speed = s.control.max_tip_speed;
   c.max_tool_angular_speed = s.control.max_tool_angular_speed;
   c.corner_tolerance = s.control.corner_tolerance;
-  switch (s.control.method) {
-    case scenario::ControlMethodKind::kTaskPriority: c.method = control::ControlMethod::TaskPriority; break;
-    case scenario::ControlMethodKind::kAugmentedJacobian:
-      c.method = control::ControlMethod::AugmentedJacobian;
-      break;
-    case scenario::ControlMethodKind::kWeighted: c.method = control::ControlMethod::Weighted; break;
-  }
+  c.method = s.control.method;
   c.augmented.k_task = s.control.augmentedKTask();
   c.augmented.k_rcm = s.control.augmentedKRcm();
   c.augmented.damping = s.control.augmented_damping;

@@ -180,8 +180,6 @@ const char* toString(KinematicIntegration v) { return enumName(v); }
 const char* toString(NullspaceMethod v) { return enumName(v); }
 const char* toString(PhysicsIntegrator v) { return enumName(v); }
 const char* toString(IncisionEstimate v) { return enumName(v); }
-const char* toString(LimitsMode v) { return enumName(v); }
-const char* toString(ControlMethodKind v) { return enumName(v); }
 const char* toString(PathFrame v) { return enumName(v); }
 const char* toString(PathType v) { return enumName(v); }
 const char* toString(CameraView v) { return enumName(v); }

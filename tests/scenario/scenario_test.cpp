@@ -145,7 +145,7 @@ TEST(ScenarioEnums, SpellLikeTheYaml) {
   EXPECT_STREQ(toString(Mode::kKinematic), "kinematic");
   EXPECT_STREQ(toString(Mode::kDynamic), "dynamic");
   EXPECT_STREQ(toString(KinematicIntegration::kJoint), "joint");
-  EXPECT_STREQ(toString(NullspaceMethod::kSvd), "svd");
+  EXPECT_STREQ(toString(NullspaceMethod::Svd), "svd");
   EXPECT_STREQ(toString(PathFrame::kWorld), "world");
   EXPECT_STREQ(toString(PathType::kHelix), "helix");
   EXPECT_STREQ(toString(PathType::kCsv), "csv");

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "rcmsim/scenario/enum_names.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 #include "rcmsim/scenario/scenario_yaml.hpp"
@@ -103,15 +104,33 @@ TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
        {"sensing.joint_noise_std", "1e-5"}});
   const Scenario back = loadScenarioFromString(toYaml(changed), "back.yaml");
   EXPECT_EQ(back.control.lambda, 7.0);
-  EXPECT_EQ(back.control.method, ControlMethodKind::kWeighted);
+  EXPECT_EQ(back.control.method, ControlMethodKind::Weighted);
   EXPECT_EQ(back.control.augmentedKTask(), 4.0);
   EXPECT_EQ(back.control.weighted_w_rcm, 3.0);
-  EXPECT_EQ(back.control.limits, LimitsMode::kReport);
+  EXPECT_EQ(back.control.limits, LimitsMode::Report);
   EXPECT_EQ(back.sensing.command_delay, 3);
   EXPECT_EQ(back.sensing.joint_noise_std, 1e-5);
   EXPECT_EQ(toYaml(back).substr(toYaml(back).find("control:")),
             toYaml(changed).substr(toYaml(changed).find("control:")));
   EXPECT_EQ(d.control.period, 0.001);
+}
+
+}  // namespace
+}  // namespace rcmsim::scenario
+
+namespace rcmsim::scenario {
+namespace {
+
+TEST(EnumNames, TheControlLibrarysNamesAreTheScenarios) {
+  // control.method and control.limits are the control library's own enums: its toString()
+  // (metrics.json's controller and limits_mode) must spell them as the scenario table does
+  for (const auto& [name, value] : enumChoices<ControlMethodKind>()) {
+    EXPECT_EQ(std::string(control::toString(value)), name);
+  }
+  for (const auto& [name, value] : enumChoices<LimitsMode>()) {
+    EXPECT_EQ(std::string(control::toString(value)), name);
+  }
+  EXPECT_EQ(enumNameList<ControlMethodKind>(), "task_priority, augmented_jacobian, weighted");
 }
 
 }  // namespace

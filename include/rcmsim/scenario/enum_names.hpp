@@ -24,9 +24,9 @@ struct EnumNames;
 RCMSIM_ENUM_NAMES(Mode, 2, {"kinematic", Mode::kKinematic}, {"dynamic", Mode::kDynamic});
 RCMSIM_ENUM_NAMES(KinematicIntegration, 2, {"pose", KinematicIntegration::kPose},
                   {"joint", KinematicIntegration::kJoint});
-RCMSIM_ENUM_NAMES(NullspaceMethod, 2, {"analytic", NullspaceMethod::kAnalytic},
-                  {"svd", NullspaceMethod::kSvd});
-RCMSIM_ENUM_NAMES(LimitsMode, 2, {"enforce", LimitsMode::kEnforce}, {"report", LimitsMode::kReport});
+RCMSIM_ENUM_NAMES(NullspaceMethod, 2, {"analytic", NullspaceMethod::Analytic},
+                  {"svd", NullspaceMethod::Svd});
+RCMSIM_ENUM_NAMES(LimitsMode, 2, {"enforce", LimitsMode::Enforce}, {"report", LimitsMode::Report});
 RCMSIM_ENUM_NAMES(PhysicsIntegrator, 2, {"implicitfast", PhysicsIntegrator::kImplicitFast},
                   {"implicit", PhysicsIntegrator::kImplicit});
 RCMSIM_ENUM_NAMES(PathFrame, 2, {"trocar", PathFrame::kTrocar}, {"world", PathFrame::kWorld});
@@ -34,9 +34,9 @@ RCMSIM_ENUM_NAMES(PathType, 4, {"polyline", PathType::kPolyline}, {"helix", Path
                   {"circle", PathType::kCircle}, {"csv", PathType::kCsv});
 RCMSIM_ENUM_NAMES(IncisionEstimate, 2, {"nominal", IncisionEstimate::kNominal},
                   {"measured", IncisionEstimate::kMeasured});
-RCMSIM_ENUM_NAMES(ControlMethodKind, 3, {"task_priority", ControlMethodKind::kTaskPriority},
-                  {"augmented_jacobian", ControlMethodKind::kAugmentedJacobian},
-                  {"weighted", ControlMethodKind::kWeighted});
+RCMSIM_ENUM_NAMES(ControlMethodKind, 3, {"task_priority", ControlMethodKind::TaskPriority},
+                  {"augmented_jacobian", ControlMethodKind::AugmentedJacobian},
+                  {"weighted", ControlMethodKind::Weighted});
 RCMSIM_ENUM_NAMES(CameraView, 3, {"overview", CameraView::kOverview},
                   {"incision", CameraView::kIncision}, {"free", CameraView::kFree});
 

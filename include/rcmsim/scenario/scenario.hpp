@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/control/command_limits.hpp"
+#include "rcmsim/control/controller_config.hpp"
 #include "rcmsim/scenario/param_override.hpp"
 
 namespace rcmsim::scenario {
@@ -16,10 +18,11 @@ namespace rcmsim::scenario {
 enum class Mode { kKinematic, kDynamic };
 /// `kinematic.integration`: what the kinematic plant integrates (kinematic mode only).
 enum class KinematicIntegration { kPose, kJoint };
-/// `control.nullspace`: how the alignment task's null-space projector is built.
-enum class NullspaceMethod { kAnalytic, kSvd };
+/// `control.nullspace`: how the alignment task's null-space projector is built (the control
+/// library's own enum: no second copy to map).
+using NullspaceMethod = control::NullSpaceMethod;
 /// `control.limits`: whether the command limits are enforced or only measured.
-enum class LimitsMode { kEnforce, kReport };
+using LimitsMode = control::LimitMode;
 /// `physics.integrator`: how the dynamic plant advances (docs/world-model.md).
 enum class PhysicsIntegrator { kImplicitFast, kImplicit };
 /// `path.frame`: the frame the path points are given in.
@@ -29,7 +32,7 @@ enum class PathType { kPolyline, kHelix, kCircle, kCsv };
 /// `control.incision_estimate`: where the controller takes the incision point from.
 enum class IncisionEstimate { kNominal, kMeasured };
 /// `control.method`: the insertion law (docs/controllers.md).
-enum class ControlMethodKind { kTaskPriority, kAugmentedJacobian, kWeighted };
+using ControlMethodKind = control::ControlMethod;
 /// `output.camera`: the video camera.
 enum class CameraView { kOverview, kIncision, kFree };
 
@@ -48,18 +51,18 @@ struct ControlConfig {
   double beta{-10.0};                 // 1/s, return-to-path gain (< 0, |beta|*period <= 2)
   double v_tissue{0.003};             // m/s, tip speed along the path (> 0)
   double approach_tolerance{1.0e-4};  // m, approach ends when |tip - incision| < this (> 0)
-  NullspaceMethod nullspace{NullspaceMethod::kAnalytic};  // analytic | svd projector
+  NullspaceMethod nullspace{NullspaceMethod::Analytic};  // analytic | svd projector
   double damping{0.05};          // m (mixed units of J), largest DLS damping, reached at a
                                  // singular J; none while sigma_min(J) > 0.05 (>= 0)
   double joint_limit_gain{0.2};  // 1/s, joint-limit avoidance (self-motion), >= 0
-  LimitsMode limits{LimitsMode::kEnforce};  // enforce | report (docs/command-limits.md)
+  LimitsMode limits{LimitsMode::Enforce};  // enforce | report (docs/command-limits.md)
   double max_tip_speed{0.02};            // m/s, approach: tip speed cap (> 0; enforce only)
   double max_tool_angular_speed{0.3};    // rad/s, approach: tool angular speed cap (> 0)
   double corner_tolerance{2.0e-6};       // m, largest cut of a path vertex by the turning tip
   // nominal: trocar.position (+ registration error), fixed; measured: the trocar's position read
   // each step (dynamic mode; see sensing), docs/disturbances.md
   IncisionEstimate incision_estimate{IncisionEstimate::kNominal};
-  ControlMethodKind method{ControlMethodKind::kTaskPriority};  // task_priority | augmented_jacobian | weighted
+  ControlMethodKind method{ControlMethodKind::TaskPriority};  // task_priority | augmented_jacobian | weighted
   // control.augmented (augmented_jacobian only); unset: -beta and lambda, equal bandwidth
   std::optional<double> augmented_k_task;  // 1/s, tip return-to-path gain (> 0, k*period <= 2)
   std::optional<double> augmented_k_rcm;   // 1/s, RCM point gain (> 0, k*period <= 2)
@@ -274,8 +277,6 @@ const char* toString(KinematicIntegration v);
 const char* toString(NullspaceMethod v);
 const char* toString(PhysicsIntegrator v);
 const char* toString(IncisionEstimate v);
-const char* toString(LimitsMode v);
-const char* toString(ControlMethodKind v);
 const char* toString(PathFrame v);
 const char* toString(PathType v);
 const char* toString(CameraView v);
