@@ -77,6 +77,31 @@ TEST(Simulation, BeliefIsWhatTheControllerSawTruthIsTheWorld) {
   EXPECT_LT(largest_gap, 5e-3);
 }
 
+TEST(Simulation, TheCsvRowHoldsTheTruthAndTheControllersOwnView) {
+  // breathing.yaml: the truth columns are the world's, the belief_* columns the controller's
+  Simulation sim(load("breathing.yaml"), RCMSIM_MODEL_DIR);
+  sim.setMaxSimTime(13.0);
+  int differ = 0;
+  while (!sim.done()) {
+    ASSERT_TRUE(sim.step());
+    const StepSample& x = sim.sample();
+    TimeseriesRow row;
+    fillTimeseriesRow(x, row);
+    EXPECT_EQ(row.rcm_error_m, x.truth.rcm_error_m);
+    EXPECT_EQ(row.p_WT, x.truth.p_WT);
+    EXPECT_EQ(row.belief_rcm_error_m, x.belief.control->rcm_error_m);
+    EXPECT_EQ(row.belief_p_WR, x.belief.p_WR);
+    EXPECT_EQ(row.qd_cmd_rad_s, x.belief.control->qd_cmd);
+    if (row.rcm_error_m != row.belief_rcm_error_m) ++differ;
+    if (x.phase() == control::Phase::Approach) {
+      EXPECT_TRUE(std::isnan(row.belief_path_error_m));
+    } else {
+      EXPECT_EQ(row.belief_path_error_m, x.belief.control->path_error_m);
+    }
+  }
+  EXPECT_GT(differ, 1000);
+}
+
 TEST(Simulation, WithoutDisturbancesTheBeliefIsTheTruth) {
   Simulation sim(load("default.yaml"), RCMSIM_MODEL_DIR);
   sim.setMaxSimTime(10.5);
