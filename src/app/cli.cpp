@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "rcmsim/app/arg_parser.hpp"
@@ -25,26 +26,31 @@ struct CommandSpec {
   const char* synopsis;     // the usage lines
   const char* description;  // what it does, writes and exits with
   int (*handler)(const Args&);
+  CommandOptions options;   // what it accepts
 };
 
 const CommandSpec kCommands[] = {
     {"run",
-     "  rcmsim run SCENARIO.yaml [--out DIR] [--quiet] [--video] [--no-plots]\n"
+     "  rcmsim run SCENARIO.yaml [--out DIR] [--quiet] [--video|--no-video] [--no-plots]\n"
      "                           [--param KEY=VALUE]... [--max-time SECONDS] [--max-steps N]\n",
      "      Runs a scenario. Writes DIR/metrics.json, DIR/timeseries.csv, DIR/errors.png,\n"
-     "      DIR/path.png and, with --video (or output.video: true), DIR/video.mp4.\n"
+     "      DIR/path.png and, with --video (or output.video: true; --no-video overrides it),\n"
+     "      DIR/video.mp4.\n"
      "      DIR defaults to runs/<scenario name>/. --max-time stops the run early (s). A run of\n"
      "      more than 10^8 control steps is refused unless --max-steps N allows it. Ctrl-C (SIGINT)\n"
      "      or SIGTERM ends the run at the next step with every output closed (exit 130 / 143).\n",
-     runCommand},
+     runCommand,
+     {{"--quiet", "--video", "--no-plots", "--no-video"}, {"--out", "--max-time", "--max-steps", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"validate",
      "  rcmsim validate SCENARIO.yaml [--param KEY=VALUE]... [--max-steps N]\n",
      "      Checks a scenario (keys, types, ranges, path, joint limits, reach) without running it.\n",
-     validateCommand},
+     validateCommand,
+     {{}, {"--max-steps", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"render",
      "  rcmsim render SCENARIO.yaml --at SECONDS --out FRAME.png [--param KEY=VALUE]...\n",
      "      Runs the scenario up to sim time SECONDS and renders that one frame.\n",
-     renderCommand},
+     renderCommand,
+     {{}, {"--at", "--out", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"sweep",
      "  rcmsim sweep SCENARIO.yaml --param KEY=SPEC... --out DIR [--jobs N] [--shard I/N]\n"
      "                             [--set KEY=VALUE]... [--quiet] [--no-plots] [--resume DIR]\n",
@@ -54,18 +60,21 @@ const CommandSpec kCommands[] = {
      "      Exits 4 when any point failed, naming the first. Interrupted (exit 130 / 143), it keeps\n"
      "      the finished rows in DIR/sweep.partial.csv; the same command with --resume DIR runs\n"
      "      only the missing points.\n",
-     sweepCommand},
+     sweepCommand,
+     {{"--quiet", "--no-plots"}, {"--out", "--jobs", "--shard", "--resume", "--model-dir"}, {"--param", "--set"}, {"--model-dir"}}},
     {"sweep-merge",
      "  rcmsim sweep-merge --out FILE.csv SHARD.csv|SHARD_DIR...\n",
      "      Joins the CSVs of sweep shards (or their --out folders) into the file a single sweep\n"
      "      would have written.\n",
-     sweepMergeCommand},
+     sweepMergeCommand,
+     {{}, {"--out"}, {}, {}}},
     {"sweep-plot",
      "  rcmsim sweep-plot SWEEP.csv --metric COLUMN --out FILE.png [--x KEY --y KEY] [--log|--linear]\n"
      "                              [--width PX --height PX]\n",
      "      Draws one sweep.csv column as a heatmap over two swept keys (default: the two axes);\n"
      "      *_m columns in um, failed points grey, log colours when values span >= 100x.\n",
-     sweepPlotCommand},
+     sweepPlotCommand,
+     {{"--log", "--linear"}, {"--metric", "--x", "--y", "--out", "--width", "--height"}, {}, {}}},
     {"compare",
      "  rcmsim compare SCENARIO.yaml --out DIR [--methods M1,M2,...] [--param KEY=VALUE]...\n"
      "                                [--jobs N] [--max-time SECONDS] [--no-plots] [--no-expect] [--quiet]\n",
@@ -76,7 +85,8 @@ const CommandSpec kCommands[] = {
      "      insertion). --no-expect skips the scenario's `expect` thresholds (they are usually set\n"
      "      for one method). Exits 4 when any method's run failed (aborted or missed an `expect`),\n"
      "      naming the first.\n",
-     compareCommand},
+     compareCommand,
+     {{"--quiet", "--no-plots", "--no-expect"}, {"--out", "--methods", "--jobs", "--max-time", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"test",
      "  rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]\n"
      "                      [--jobs N]\n",
@@ -85,11 +95,13 @@ const CommandSpec kCommands[] = {
      "      max/RMS, path RMS, RCM drift slope/ratio, force max grew beyond the tolerance over\n"
      "      DIR/<name>/metrics.json. Prints a table; --junit writes a JUnit XML report. Outputs go to\n"
      "      --out (default runs/test/<name>/). Exit 0 when every case passed, else the worst case's.\n",
-     testCommand},
+     testCommand,
+     {{}, {"--jobs", "--junit", "--baseline", "--tolerance", "--out", "--model-dir"}, {}, {"--model-dir"}}},
     {"baseline",
      "  rcmsim baseline PATH... --out DIR [--jobs N]\n",
      "      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline.\n",
-     baselineCommand},
+     baselineCommand,
+     {{}, {"--jobs", "--out", "--model-dir"}, {}, {"--model-dir"}}},
     {"info",
      "  rcmsim info [SCENARIO.yaml] [--param KEY=VALUE]... [--world] | info --settings\n",
      "      Prints the scenario's arm: the chain from base to tip link (joints, types, limits,\n"
@@ -97,12 +109,14 @@ const CommandSpec kCommands[] = {
      "      or the one auto found), and the URDF's warnings; --world adds the world summary.\n"
      "      Without SCENARIO: a summary of the default simulated world. --settings prints the\n"
      "      table of the settings declared once (key, unit, default, range, meaning) as markdown.\n",
-     infoCommand},
+     infoCommand,
+     {{"--world", "--settings"}, {"--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"export-mjcf",
      "  rcmsim export-mjcf SCENARIO.yaml --out WORLD.xml [--param KEY=VALUE]...\n",
      "      Writes the MuJoCo world the scenario runs (arm generated from robot.urdf, scene, trocar)\n"
      "      as one MJCF file with meshes by absolute path, checked to compile first.\n",
-     exportMjcfCommand},
+     exportMjcfCommand,
+     {{}, {"--out", "--model-dir"}, {"--param"}, {"--model-dir"}}},
 };
 
 const char* kHelpHead = "rcmsim: simulation testbed for remote-centre-of-motion (RCM) control.\n\nUsage:\n";
@@ -149,6 +163,29 @@ std::string commandList() {
 }
 
 }  // namespace
+
+std::vector<std::string> commandNames() {
+  std::vector<std::string> names;
+  for (const CommandSpec& c : kCommands) names.emplace_back(c.name);
+  return names;
+}
+
+const CommandOptions& commandOptions(const std::string& command) {
+  const CommandSpec* c = findCommand(command);
+  if (c == nullptr) throw std::logic_error("no command '" + command + "' in the table");
+  return c->options;
+}
+
+std::string commandHelpText(const std::string& command) {
+  const CommandSpec* c = findCommand(command);
+  if (c == nullptr) throw std::logic_error("no command '" + command + "' in the table");
+  return std::string(c->synopsis) + c->description;
+}
+
+ParsedArgs parseCommandArgs(const std::string& command, const Args& args) {
+  const CommandOptions& o = commandOptions(command);
+  return ParsedArgs::parse(args, o.flags, o.valued, o.repeatable);
+}
 
 void printError(const std::string& message) {
   std::fprintf(stderr, "rcmsim: error: %s\n", message.c_str());

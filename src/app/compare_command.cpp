@@ -182,8 +182,7 @@ int compareCommand(const Args& raw) {
   int jobs = 0;
   std::optional<double> max_time;
   try {
-    a = ParsedArgs::parse(raw, {"--quiet", "--no-plots", "--no-expect"},
-                          {"--out", "--methods", "--jobs", "--max-time", "--model-dir"}, {"--param"});
+    a = parseCommandArgs("compare", raw);
     if (a.positional.size() != 1) throw UsageError("compare needs exactly one SCENARIO file (see --help)");
     if (a.value("--out").empty()) throw UsageError("compare needs --out DIR");
     methods = parseMethods(a.value("--methods", scenario::enumNameList<scenario::ControlMethodKind>(",")));

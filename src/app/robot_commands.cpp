@@ -82,7 +82,7 @@ std::string describeRobot(const scenario::Scenario& s, const run::RobotSetup& r)
 int infoCommand(const Args& raw) {
   ParsedArgs a;
   try {
-    a = ParsedArgs::parse(raw, {"--world", "--settings"}, {"--model-dir"}, {"--param"});
+    a = parseCommandArgs("info", raw);
     if (a.positional.size() > 1) throw UsageError("info takes at most one SCENARIO file");
     if (a.has("--settings") && !a.positional.empty()) {
       throw UsageError("info --settings takes no SCENARIO file");
@@ -125,7 +125,7 @@ int infoCommand(const Args& raw) {
 int exportMjcfCommand(const Args& raw) {
   ParsedArgs a;
   try {
-    a = ParsedArgs::parse(raw, {}, {"--out", "--model-dir"}, {"--param"});
+    a = parseCommandArgs("export-mjcf", raw);
     if (a.positional.size() != 1) throw UsageError("export-mjcf needs exactly one SCENARIO file");
     if (a.value("--out").empty()) throw UsageError("export-mjcf needs --out FILE.xml");
   } catch (const UsageError& e) {

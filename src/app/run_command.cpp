@@ -69,8 +69,7 @@ class LastSample : public run::StepObserver {
 int runCommand(const Args& raw) {
   ParsedArgs a;
   try {
-    a = ParsedArgs::parse(raw, {"--quiet", "--video", "--no-plots", "--no-video"},
-                          {"--out", "--max-time", "--model-dir", "--max-steps"}, {"--param"});
+    a = parseCommandArgs("run", raw);
     if (a.positional.size() != 1) throw UsageError("run needs exactly one SCENARIO file (see --help)");
     if (!a.value("--max-steps").empty()) parsePositiveInt(a.value("--max-steps"), "--max-steps");
   } catch (const UsageError& e) {
@@ -201,7 +200,7 @@ int runCommand(const Args& raw) {
 int validateCommand(const Args& raw) {
   ParsedArgs a;
   try {
-    a = ParsedArgs::parse(raw, {}, {"--model-dir", "--max-steps"}, {"--param"});
+    a = parseCommandArgs("validate", raw);
     if (a.positional.size() != 1) throw UsageError("validate needs exactly one SCENARIO file");
     if (!a.value("--max-steps").empty()) parsePositiveInt(a.value("--max-steps"), "--max-steps");
   } catch (const UsageError& e) {
@@ -240,7 +239,7 @@ int renderCommand(const Args& raw) {
   ParsedArgs a;
   double at = 0.0;
   try {
-    a = ParsedArgs::parse(raw, {}, {"--at", "--out", "--model-dir"}, {"--param"});
+    a = parseCommandArgs("render", raw);
     if (a.positional.size() != 1) throw UsageError("render needs exactly one SCENARIO file");
     if (a.value("--out").empty()) throw UsageError("render needs --out FRAME.png");
     if (a.value("--at").empty()) throw UsageError("render needs --at SECONDS (the sim time of the frame)");

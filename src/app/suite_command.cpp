@@ -44,8 +44,7 @@ int testCommand(const Args& raw) {
   SuiteOptions opt;
   std::string junit;
   try {
-    a = ParsedArgs::parse(
-        raw, {}, {"--jobs", "--junit", "--baseline", "--tolerance", "--out", "--model-dir"});
+    a = parseCommandArgs("test", raw);
     if (a.positional.empty())
       throw UsageError("test needs at least one scenario file or folder (see --help)");
     opt.paths = a.positional;
@@ -97,7 +96,7 @@ int baselineCommand(const Args& raw) {
   ParsedArgs a;
   SuiteOptions opt;
   try {
-    a = ParsedArgs::parse(raw, {}, {"--jobs", "--out", "--model-dir"});
+    a = parseCommandArgs("baseline", raw);
     if (a.positional.empty())
       throw UsageError("baseline needs at least one scenario file or folder (see --help)");
     if (a.value("--out").empty()) throw UsageError("baseline needs --out DIR");

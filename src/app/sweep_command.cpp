@@ -21,8 +21,7 @@ int sweepCommand(const Args& raw) {
   SweepOptions opt;
   std::vector<SweepAxis> axes;
   try {
-    a = ParsedArgs::parse(raw, {"--quiet", "--no-plots"},
-                          {"--out", "--jobs", "--shard", "--model-dir", "--resume"}, {"--param", "--set"});
+    a = parseCommandArgs("sweep", raw);
     if (a.positional.size() != 1) throw UsageError("sweep needs exactly one SCENARIO file");
     if (a.value("--out").empty() && a.value("--resume").empty()) {
       throw UsageError("sweep needs --out DIR (or --resume DIR)");
@@ -109,7 +108,7 @@ int sweepCommand(const Args& raw) {
 int sweepMergeCommand(const Args& raw) {
   ParsedArgs a;
   try {
-    a = ParsedArgs::parse(raw, {}, {"--out"});
+    a = parseCommandArgs("sweep-merge", raw);
     if (a.value("--out").empty()) throw UsageError("sweep-merge needs --out FILE.csv");
     if (a.positional.empty()) throw UsageError("sweep-merge needs at least one SHARD.csv");
   } catch (const UsageError& e) {

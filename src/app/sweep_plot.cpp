@@ -262,8 +262,7 @@ int sweepPlotCommand(const Args& raw) {
   ParsedArgs a;
   SweepPlotOptions o;
   try {
-    a = ParsedArgs::parse(raw, {"--log", "--linear"},
-                          {"--metric", "--x", "--y", "--out", "--width", "--height"});
+    a = parseCommandArgs("sweep-plot", raw);
     if (a.positional.size() != 1) throw UsageError("sweep-plot needs exactly one SWEEP.csv");
     if (a.value("--metric").empty()) throw UsageError("sweep-plot needs --metric COLUMN");
     if (a.value("--out").empty()) throw UsageError("sweep-plot needs --out FILE.png");

@@ -2,13 +2,34 @@
 #pragma once
 
 #include <exception>
+#include <set>
 #include <string>
 #include <vector>
+
+#include "rcmsim/app/arg_parser.hpp"
 
 namespace rcmsim::app {
 
 /// Arguments after the subcommand name.
 using Args = std::vector<std::string>;
+
+/// The options a command accepts, declared once, in the command table (cli.cpp), beside the
+/// help text that documents them (a test checks that the two agree).
+struct CommandOptions {
+  std::set<std::string> flags;       ///< e.g. --quiet
+  std::set<std::string> valued;      ///< e.g. --out DIR
+  std::set<std::string> repeatable;  ///< e.g. --param KEY=VALUE, given any number of times
+  std::set<std::string> hidden;      ///< accepted but not in --help (tests, developers)
+};
+
+/// The names of every command, in the table's order.
+std::vector<std::string> commandNames();
+/// The options of `command`; std::logic_error for a name that is not in the table.
+const CommandOptions& commandOptions(const std::string& command);
+/// `command`'s help: its synopsis and description.
+std::string commandHelpText(const std::string& command);
+/// Parses a command's arguments against its options (throws UsageError).
+ParsedArgs parseCommandArgs(const std::string& command, const Args& args);
 
 /// `rcmsim run SCENARIO [options]`: runs a scenario and writes its outputs. Returns the exit status.
 int runCommand(const Args& args);
