@@ -61,6 +61,11 @@ TEST(CliCompare, DefaultScenarioWritesEveryFileAndItsRowsEqualSeparateRuns) {
     for (const char* f : {"metrics.json", "timeseries.csv", "errors.png", "path.png"}) {
       EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/" + m + "/" + f)) << f;
     }
+    // each method's folder is what `run` writes (app::RunFolder): the scenario as run and the report
+    for (const char* f : {"scenario.yaml", "report.html"}) {
+      EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/" + m + "/" + f)) << f;
+    }
+    EXPECT_NE(readFile(dir + "/" + m + "/scenario.yaml").find("method: " + m), std::string::npos);
     // the same method run on its own: the same time series, byte for byte, and the same row
     const std::string solo = scratch / ("solo_" + m);
     const CommandResult r = runShipped("default.yaml", "--quiet --no-plots --param control.method=" + m, solo, scratch);
