@@ -16,22 +16,13 @@ using detail::formatNumber;
 
 using detail::Checker;
 
-bool isSafeNameChar(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '.' || c == '-';
-}
-
 }  // namespace
 
 void Scenario::validate() const {
   const Checker c(*this);
 
-  // name: a safe file-name token
-  bool safe = !name.empty() && name != "." && name != "..";
-  for (char ch : name) safe = safe && isSafeNameChar(ch);
-  if (!safe) c.fail("name", "'" + name + "' must be a file-name token [A-Za-z0-9_.-]+");
-
-  c.positive("duration", duration, "s");
+  // name, mode, duration, seed
+  detail::checkSettings(c, "", detail::topLevelSettings(), *this, control.period);
 
   // control: gains and the discrete-time stability of each first-order loop
   detail::checkSettings(c, "control", detail::controlSettings(), control, control.period);
@@ -51,23 +42,8 @@ void Scenario::validate() const {
     }
   }
 
-  // the lengths of the per-joint lists are checked against the arm (arm_check.cpp)
-  if (!robot.initial_q_auto) {
-    for (int i = 0; i < robot.initial_q.size(); ++i) {
-      c.finite("robot.initial_q[" + std::to_string(i) + "]", robot.initial_q[i], "rad");
-    }
-  }
-  for (int i = 0; i < robot.acceleration_limits.size(); ++i) {
-    c.positive("robot.limits.acceleration[" + std::to_string(i) + "]",
-               robot.acceleration_limits[i], "rad/s^2");
-  }
-  for (int i = 0; i < robot.jerk_limits.size(); ++i) {
-    c.positive("robot.limits.jerk[" + std::to_string(i) + "]", robot.jerk_limits[i], "rad/s^3");
-  }
-  c.finiteVector("robot.base_pose.xyz", robot.base_pose.xyz, "m");
-  c.finiteVector("robot.base_pose.rpy", robot.base_pose.rpy, "rad");
-  c.finiteVector("tool.mount.xyz", tool.mount.xyz, "m");
-  c.finiteVector("tool.mount.rpy", tool.mount.rpy, "rad");
+  // robot: the lengths of the per-joint lists are checked against the arm (arm_check.cpp)
+  detail::checkSettings(c, "robot", detail::robotSettings(), robot, control.period);
 
   detail::checkSettings(c, "tool", detail::toolSettings(), tool, control.period);
   if (!(tool.radius < tool.length)) {
@@ -82,11 +58,6 @@ void Scenario::validate() const {
   }
 
   // disturbances and sensing (docs/disturbances.md)
-  c.inRange("robot.joint_friction", robot.joint_friction_all, 0.0, 50.0, "N m");
-  for (int i = 0; i < robot.joint_friction.size(); ++i) {
-    c.inRange("robot.joint_friction[" + std::to_string(i) + "]", robot.joint_friction[i], 0.0,
-              50.0, "N m");
-  }
   detail::checkSettings(c, "disturbance", detail::disturbanceSettings(), disturbance,
                         control.period);
   detail::checkSettings(c, "sensing", detail::sensingSettings(), sensing, control.period);
@@ -106,7 +77,6 @@ void Scenario::validate() const {
   }
   c.inRange("sensing.joint_filter_cutoff", sensing.joint_filter_cutoff, 0.0, 0.5 / control.period,
             "Hz (0: off; at most the Nyquist frequency 0.5 / control.period)");
-  if (seed < 0) c.fail("seed", std::to_string(seed) + " must be an integer >= 0");
   if (mode == Mode::kKinematic) {
     // the kinematic plant has no trocar body and no joint dynamics
     const auto dynamicOnly = [&](const std::string& key, bool set) {
@@ -134,20 +104,12 @@ void Scenario::validate() const {
   detail::checkSettings(c, "expect", detail::expectSettings(), expect, control.period);
 
   // path: generator parameters, then the geometry of the resulting polyline
-  c.nonNegative("path.corner_radius", path.corner_radius, "m");
-  if (path.type == PathType::kHelix || path.type == PathType::kCircle) {
-    c.positive("path.entry_depth", path.helix.entry_depth, "m");
-    c.positive("path.radius", path.helix.radius, "m");
-    if (path.type == PathType::kHelix) c.positive("path.pitch", path.helix.pitch, "m per turn");
-    c.positive("path.turns", path.helix.turns, "turns");
-    if (path.helix.points_per_turn < 3) {
-      c.fail("path.points_per_turn", std::to_string(path.helix.points_per_turn) + " must be >= 3");
-    }
-    if (path.helix.turns * path.helix.points_per_turn > 1e6) {
-      c.fail("path.turns", formatNumber(path.helix.turns) + " turns at " +
-                               std::to_string(path.helix.points_per_turn) +
-                               " points per turn must give <= 1e6 points");
-    }
+  detail::checkSettings(c, "path", detail::pathSettings(), path, control.period);
+  if ((path.type == PathType::kHelix || path.type == PathType::kCircle) &&
+      path.helix.turns * path.helix.points_per_turn > 1e6) {
+    c.fail("path.turns", formatNumber(path.helix.turns) + " turns at " +
+                             std::to_string(path.helix.points_per_turn) +
+                             " points per turn must give <= 1e6 points");
   }
   (void)pathPointsTrocar(*this);
 }

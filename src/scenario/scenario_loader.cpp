@@ -8,8 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "rcmsim/scenario/enum_names.hpp"
-#include "rcmsim/scenario/path_csv.hpp"
 #include "settings.hpp"
 #include "yaml_reader.hpp"
 
@@ -19,12 +17,6 @@ namespace {
 using detail::checkKeys;
 using detail::childKey;
 using detail::indexKey;
-using detail::readBool;
-using detail::readDouble;
-using detail::readEnum;
-using detail::readInt;
-using detail::readString;
-using detail::readVector3;
 using detail::YamlContext;
 
 // ---- overrides: set a key path in the YAML tree to a YAML value ----------------------------
@@ -138,29 +130,15 @@ void applyOverride(const YamlContext& ctx, YAML::Node root, const ParamOverride&
 
 // ---- sections ----------------------------------------------------------------------------
 
-const std::vector<std::string> kRootKeys = {
-    "name", "mode",   "kinematic", "duration", "control", "physics", "robot",
-    "tool", "trocar", "path",      "watchdog", "output",  "expect", "sensing", "disturbance",
-    "seed"};
-
-control::JointVector toJoints(const std::vector<double>& v) {
-  control::JointVector q(static_cast<Eigen::Index>(std::min<std::size_t>(v.size(), control::kMaxArmDof)));
-  for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = v[static_cast<std::size_t>(i)];
-  return q;
-}
-
-// a per-joint list: 6 or 7 entries (its match with the arm is checked once the URDF is read)
-void checkJointCount(const YamlContext& ctx, const YAML::Node& n, const std::string& key,
-                     const control::JointVector& v) {
-  if (n.size() < static_cast<std::size_t>(control::kMinArmDof) ||
-      n.size() > static_cast<std::size_t>(control::kMaxArmDof)) {
-    ctx.fail(key, "expected one value per arm joint (6 or 7), got " + std::to_string(n.size()), n);
+// the top-level keys: the table's, then the sections
+std::vector<std::string> rootKeys() {
+  std::vector<std::string> keys = detail::settingHeads(detail::topLevelSettings());
+  for (const char* section : {"kinematic", "control", "physics", "robot", "tool", "trocar", "path",
+                              "watchdog", "output", "expect", "sensing", "disturbance"}) {
+    keys.push_back(section);
   }
-  (void)v;
+  return keys;
 }
-
-template <typename F>
-void ifPresent(const YAML::Node& map, const char* key, F&& read);
 
 template <typename F>
 void ifPresent(const YAML::Node& map, const char* key, F&& read) {
@@ -168,119 +146,25 @@ void ifPresent(const YAML::Node& map, const char* key, F&& read) {
   if (n.IsDefined()) read(n);
 }
 
-void readControl(const YamlContext& ctx, const YAML::Node& m, ControlConfig& c) {
-  detail::readSettings(ctx, m, "control", detail::controlSettings(), c);
+template <typename C>
+void readSection(const YamlContext& ctx, const YAML::Node& root, const char* section,
+                 const std::vector<detail::Setting<C>>& settings, C& c) {
+  ifPresent(root, section,
+            [&](const YAML::Node& m) { detail::readSettings(ctx, m, section, settings, c); });
 }
 
-void readSensing(const YamlContext& ctx, const YAML::Node& m, SensingConfig& c) {
-  detail::readSettings(ctx, m, "sensing", detail::sensingSettings(), c);
-}
-
-void readDisturbance(const YamlContext& ctx, const YAML::Node& m, DisturbanceConfig& d) {
-  detail::readSettings(ctx, m, "disturbance", detail::disturbanceSettings(), d);
-}
-
-void readTrocar(const YamlContext& ctx, const YAML::Node& m, TrocarConfig& t) {
-  detail::readSettings(ctx, m, "trocar", detail::trocarSettings(), t);
-}
-
-void readOutput(const YamlContext& ctx, const YAML::Node& m, OutputConfig& o) {
-  detail::readSettings(ctx, m, "output", detail::outputSettings(), o);
-}
-
-void readExpect(const YamlContext& ctx, const YAML::Node& m, ExpectConfig& e) {
-  detail::readSettings(ctx, m, "expect", detail::expectSettings(), e);
-}
-
-void readPath(const YamlContext& ctx, const YAML::Node& m, const std::string& source,
-              PathConfig& p) {
-  checkKeys(ctx, m, "path",
-            {"frame", "type", "corner_radius", "points", "file", "entry_depth", "radius", "pitch",
-             "turns", "points_per_turn"});
-  ifPresent(m, "frame", [&](const YAML::Node& n) {
-    p.frame = readEnum<PathFrame>(ctx, n, "path.frame", enumChoices<PathFrame>());
-  });
-  ifPresent(m, "corner_radius", [&](const YAML::Node& n) {
-    p.corner_radius = readDouble(ctx, n, "path.corner_radius", "m");
-  });
-  ifPresent(m, "type", [&](const YAML::Node& n) {
-    p.type = readEnum<PathType>(ctx, n, "path.type", enumChoices<PathType>());
-  });
-
-  // keys of another path type are errors, not silently ignored
-  std::vector<std::string> used;
-  switch (p.type) {
-    case PathType::kPolyline:
-      used = {"points"};
-      break;
-    case PathType::kCsv:
-      used = {"file"};
-      break;
-    case PathType::kHelix:
-      used = {"entry_depth", "radius", "pitch", "turns", "points_per_turn"};
-      break;
-    case PathType::kCircle:
-      used = {"entry_depth", "radius", "turns", "points_per_turn"};
-      break;
-  }
-  for (const auto& kv : m) {
-    const std::string name = kv.first.Scalar();
-    if (name == "frame" || name == "type" || name == "corner_radius") continue;
-    bool ok = false;
-    for (const std::string& u : used) ok = ok || u == name;
-    if (!ok) {
-      std::string list = "frame, type, corner_radius";
-      for (const std::string& u : used) list += ", " + u;
-      ctx.fail("path." + name,
-               std::string("is not a key of path.type '") + toString(p.type) +
-                   "' (its keys: " + list + ")",
-               kv.first);
+void readRobot(const YamlContext& ctx, const YAML::Node& m, RobotConfig& r) {
+  detail::readSettings(ctx, m, "robot", detail::robotSettings(), r);
+  // another arm: the Panda's defaults do not apply
+  if (m["urdf"].IsDefined()) {
+    if (!m["initial_q"].IsDefined()) {
+      r.initial_q_auto = true;
+      r.initial_q.resize(0);
     }
-  }
-
-  switch (p.type) {
-    case PathType::kPolyline: {
-      const YAML::Node pts = m["points"];
-      if (!pts.IsDefined()) ctx.fail("path.points", "missing (required for path.type polyline)", m);
-      if (!pts.IsSequence()) {
-        ctx.fail("path.points",
-                 "expected a sequence of [x, y, z] points (m), got " + detail::describe(pts), pts);
-      }
-      p.points.clear();
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        p.points.push_back(readVector3(ctx, pts[i], indexKey("path.points", i), "m"));
-      }
-      break;
-    }
-    case PathType::kCsv: {
-      const YAML::Node f = m["file"];
-      if (!f.IsDefined()) ctx.fail("path.file", "missing (required for path.type csv)", m);
-      p.file = readString(ctx, f, "path.file");
-      const std::filesystem::path file(p.file);
-      p.file_resolved = file.is_absolute()
-                            ? p.file
-                            : (std::filesystem::path(source).parent_path() / file).string();
-      p.points = readPathCsv(p.file_resolved, source);
-      break;
-    }
-    case PathType::kHelix:
-    case PathType::kCircle: {
-      HelixConfig& h = p.helix;
-      ifPresent(m, "entry_depth", [&](const YAML::Node& n) {
-        h.entry_depth = readDouble(ctx, n, "path.entry_depth", "m");
-      });
-      ifPresent(m, "radius",
-                [&](const YAML::Node& n) { h.radius = readDouble(ctx, n, "path.radius", "m"); });
-      ifPresent(m, "pitch", [&](const YAML::Node& n) {
-        h.pitch = readDouble(ctx, n, "path.pitch", "m per turn");
-      });
-      ifPresent(m, "turns",
-                [&](const YAML::Node& n) { h.turns = readDouble(ctx, n, "path.turns", "turns"); });
-      ifPresent(m, "points_per_turn", [&](const YAML::Node& n) {
-        h.points_per_turn = readInt(ctx, n, "path.points_per_turn");
-      });
-      break;
-    }
+    const YAML::Node limits = m["limits"];
+    const auto given = [&](const char* key) { return limits.IsDefined() && limits[key].IsDefined(); };
+    if (!given("acceleration")) r.acceleration_limits.resize(0);
+    if (!given("jerk")) r.jerk_limits.resize(0);
   }
 }
 
@@ -288,112 +172,25 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) {
     ctx.fail("", "is empty: expected a map with at least a 'path' section");
   }
-  checkKeys(ctx, root, "", kRootKeys);
+  checkKeys(ctx, root, "", rootKeys());
   Scenario s;
-  ifPresent(root, "name", [&](const YAML::Node& n) { s.name = readString(ctx, n, "name"); });
-  ifPresent(root, "mode", [&](const YAML::Node& n) {
-    s.mode = readEnum<Mode>(ctx, n, "mode", enumChoices<Mode>());
-  });
-  ifPresent(root, "kinematic", [&](const YAML::Node& m) {
-    detail::readSettings(ctx, m, "kinematic", detail::kinematicSettings(), s.kinematic);
-  });
-  ifPresent(root, "duration",
-            [&](const YAML::Node& n) { s.duration = readDouble(ctx, n, "duration", "s"); });
-  ifPresent(root, "control", [&](const YAML::Node& m) { readControl(ctx, m, s.control); });
-  ifPresent(root, "physics", [&](const YAML::Node& m) {
-    detail::readSettings(ctx, m, "physics", detail::physicsSettings(), s.physics);
-  });
-  ifPresent(root, "robot", [&](const YAML::Node& m) {
-    checkKeys(ctx, m, "robot",
-              {"urdf", "base_link", "tip_link", "package_path", "initial_q", "base_pose", "limits",
-               "joint_friction"});
-    const auto relativeToScenario = [&](const std::string& p) {
-      const std::filesystem::path f(p);
-      return (f.is_absolute() ? f : std::filesystem::path(ctx.source).parent_path() / f).lexically_normal().string();
-    };
-    bool custom = false;
-    ifPresent(m, "urdf", [&](const YAML::Node& n) {
-      s.robot.urdf = readString(ctx, n, "robot.urdf");
-      if (s.robot.urdf.empty()) ctx.fail("robot.urdf", "expected a path to a URDF file, got ''", n);
-      s.robot.urdf_resolved = relativeToScenario(s.robot.urdf);
-      custom = true;
-    });
-    ifPresent(m, "base_link",
-              [&](const YAML::Node& n) { s.robot.base_link = readString(ctx, n, "robot.base_link"); });
-    ifPresent(m, "tip_link",
-              [&](const YAML::Node& n) { s.robot.tip_link = readString(ctx, n, "robot.tip_link"); });
-    ifPresent(m, "package_path", [&](const YAML::Node& n) {
-      const YAML::Node list = n.IsScalar() ? YAML::Node(std::vector<std::string>{n.Scalar()}) : n;
-      if (!list.IsSequence()) ctx.fail("robot.package_path", "expected a list of folders", n);
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string d = readString(ctx, list[i], "robot.package_path[" + std::to_string(i) + "]");
-        s.robot.package_path.push_back(d);
-        s.robot.package_path_resolved.push_back(relativeToScenario(d));
-      }
-    });
-    ifPresent(m, "base_pose", [&](const YAML::Node& n) { detail::readPose(ctx, n, "robot.base_pose", s.robot.base_pose.xyz, s.robot.base_pose.rpy); });
-    ifPresent(m, "joint_friction", [&](const YAML::Node& n) {
-      if (n.IsScalar()) {
-        s.robot.joint_friction_all = readDouble(ctx, n, "robot.joint_friction", "N m");
-      } else {
-        s.robot.joint_friction = toJoints(detail::readNumbers(ctx, n, "robot.joint_friction", "N m", -1));
-        checkJointCount(ctx, n, "robot.joint_friction", s.robot.joint_friction);
-      }
-    });
-    bool q_given = false, acc_given = false, jerk_given = false;
-    ifPresent(m, "initial_q", [&](const YAML::Node& n) {
-      q_given = true;
-      if (n.IsScalar() && n.Scalar() == "auto") {
-        s.robot.initial_q_auto = true;
-        s.robot.initial_q.resize(0);
-        return;
-      }
-      if (!n.IsSequence()) {
-        ctx.fail("robot.initial_q", "expected a list of joint angles (rad) or auto", n);
-      }
-      s.robot.initial_q = toJoints(detail::readNumbers(ctx, n, "robot.initial_q", "rad", -1));
-      checkJointCount(ctx, n, "robot.initial_q", s.robot.initial_q);
-    });
-    ifPresent(m, "limits", [&](const YAML::Node& lm) {
-      checkKeys(ctx, lm, "robot.limits", {"acceleration", "jerk"});
-      ifPresent(lm, "acceleration", [&](const YAML::Node& n) {
-        acc_given = true;
-        s.robot.acceleration_limits =
-            toJoints(detail::readNumbers(ctx, n, "robot.limits.acceleration", "rad/s^2", -1));
-        checkJointCount(ctx, n, "robot.limits.acceleration", s.robot.acceleration_limits);
-      });
-      ifPresent(lm, "jerk", [&](const YAML::Node& n) {
-        jerk_given = true;
-        s.robot.jerk_limits = toJoints(detail::readNumbers(ctx, n, "robot.limits.jerk", "rad/s^3", -1));
-        checkJointCount(ctx, n, "robot.limits.jerk", s.robot.jerk_limits);
-      });
-    });
-    // another arm: the Panda's defaults do not apply
-    if (custom) {
-      if (!q_given) {
-        s.robot.initial_q_auto = true;
-        s.robot.initial_q.resize(0);
-      }
-      if (!acc_given) s.robot.acceleration_limits.resize(0);
-      if (!jerk_given) s.robot.jerk_limits.resize(0);
-    }
-  });
-  ifPresent(root, "tool", [&](const YAML::Node& m) {
-    detail::readSettings(ctx, m, "tool", detail::toolSettings(), s.tool);
-  });
-  ifPresent(root, "trocar", [&](const YAML::Node& m) { readTrocar(ctx, m, s.trocar); });
+  detail::readPresentSettings(ctx, root, "", detail::topLevelSettings(), s);
+  readSection(ctx, root, "kinematic", detail::kinematicSettings(), s.kinematic);
+  readSection(ctx, root, "control", detail::controlSettings(), s.control);
+  readSection(ctx, root, "physics", detail::physicsSettings(), s.physics);
+  ifPresent(root, "robot", [&](const YAML::Node& m) { readRobot(ctx, m, s.robot); });
+  readSection(ctx, root, "tool", detail::toolSettings(), s.tool);
+  readSection(ctx, root, "trocar", detail::trocarSettings(), s.trocar);
   const YAML::Node path = root["path"];
   if (!path.IsDefined()) ctx.fail("path", "missing: every scenario needs a path section", root);
-  readPath(ctx, path, ctx.source, s.path);
-  ifPresent(root, "watchdog", [&](const YAML::Node& m) {
-    detail::readSettings(ctx, m, "watchdog", detail::watchdogSettings(), s.watchdog);
-  });
-  ifPresent(root, "output", [&](const YAML::Node& m) { readOutput(ctx, m, s.output); });
-  ifPresent(root, "sensing", [&](const YAML::Node& m) { readSensing(ctx, m, s.sensing); });
-  ifPresent(root, "disturbance", [&](const YAML::Node& m) { readDisturbance(ctx, m, s.disturbance); });
-  ifPresent(root, "seed", [&](const YAML::Node& n) { s.seed = readInt(ctx, n, "seed"); });
+  detail::readSettings(ctx, path, "path", detail::pathSettings(), s.path,
+                       std::function<std::string(const PathConfig&)>(&detail::pathShape));
+  readSection(ctx, root, "watchdog", detail::watchdogSettings(), s.watchdog);
+  readSection(ctx, root, "output", detail::outputSettings(), s.output);
+  readSection(ctx, root, "sensing", detail::sensingSettings(), s.sensing);
+  readSection(ctx, root, "disturbance", detail::disturbanceSettings(), s.disturbance);
   ifPresent(root, "expect", [&](const YAML::Node& m) {
-    if (!m.IsNull()) readExpect(ctx, m, s.expect);
+    if (!m.IsNull()) detail::readSettings(ctx, m, "expect", detail::expectSettings(), s.expect);
   });
   return s;
 }

@@ -1,7 +1,9 @@
 #include "settings.hpp"
 
 #include <charconv>
+#include <filesystem>
 
+#include "rcmsim/scenario/path_csv.hpp"
 #include "rcmsim/scenario/settings_table.hpp"
 
 namespace rcmsim::scenario {
@@ -182,6 +184,99 @@ Setting<C> pose(const char* key, F f, const char* doc) {
   };
   s.text = [f](const C& c) { return poseText(f(c)); };
   s.number = [](const C&) { return std::optional<double>(); };
+  s.check = [f](const Checker& check, const std::string& k, const C& c) {
+    check.finiteVector(k + ".xyz", f(c).xyz, "m");
+    check.finiteVector(k + ".rpy", f(c).rpy, "rad");
+  };
+  return s;
+}
+
+std::string quotedYaml(const std::string& text) {
+  std::string r = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') r += '\\';
+    r += c;
+  }
+  return r + "\"";
+}
+
+// a path as the run folder's scenario.yaml writes it: absolute, so that the file runs from there
+std::string absolutePath(const std::string& p) {
+  std::error_code ec;
+  const std::filesystem::path a = std::filesystem::absolute(p, ec);
+  return ec ? p : a.lexically_normal().string();
+}
+
+// a path in the file, relative to the scenario file's folder
+std::string relativeToScenario(const YamlContext& ctx, const std::string& p) {
+  const std::filesystem::path f(p);
+  return (f.is_absolute() ? f : std::filesystem::path(ctx.source).parent_path() / f)
+      .lexically_normal()
+      .string();
+}
+
+// a string; `quoted`: written in double quotes; `is_set` (optional): left out when empty
+template <typename C, typename F>
+Setting<C> text(const char* key, F f, const char* doc_unit, const char* default_doc,
+                const char* doc, bool quoted) {
+  Setting<C> s = base<C>(key, "", doc, {});
+  s.doc_unit = doc_unit;
+  s.default_doc = default_doc;
+  s.read = [f](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& c) {
+    f(c) = readString(ctx, n, k);
+  };
+  s.text = [f, quoted](const C& c) { return quoted ? quotedYaml(f(c)) : f(c); };
+  s.number = [](const C&) { return std::optional<double>(); };
+  return s;
+}
+
+// a string left out of the YAML while empty
+template <typename C, typename F>
+Setting<C> optionalText(const char* key, F f, const char* doc_unit, const char* default_doc,
+                        const char* doc) {
+  Setting<C> s = text<C>(key, f, doc_unit, default_doc, doc, true);
+  s.is_set = [f](const C& c) { return !f(c).empty(); };
+  s.written_unset = false;
+  return s;
+}
+
+std::string jointsText(const control::JointVector& q) {
+  std::string s = "[";
+  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + yamlNumber(q[i]);
+  return s + "]";
+}
+
+// one value per arm joint: 6 or 7 entries (their match with the arm is checked once the URDF
+// is read)
+control::JointVector readJoints(const YamlContext& ctx, const YAML::Node& n, const std::string& k,
+                                const std::string& unit) {
+  const std::vector<double> v = readNumbers(ctx, n, k, unit, -1);
+  if (v.size() < static_cast<std::size_t>(control::kMinArmDof) ||
+      v.size() > static_cast<std::size_t>(control::kMaxArmDof)) {
+    ctx.fail(k, "expected one value per arm joint (6 or 7), got " + std::to_string(v.size()), n);
+  }
+  control::JointVector q(static_cast<Eigen::Index>(v.size()));
+  for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = v[static_cast<std::size_t>(i)];
+  return q;
+}
+
+// a per-joint list, left out of the YAML while empty (derived from the URDF then)
+template <typename C, typename F>
+Setting<C> jointList(const char* key, F f, const char* unit, const char* default_doc,
+                     const char* doc, std::vector<Rule> rules) {
+  Setting<C> s = base<C>(key, unit, doc, std::move(rules));
+  s.default_doc = default_doc;
+  s.per_joint = true;
+  const std::string u = unit;
+  s.read = [f, u](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& c) {
+    f(c) = readJoints(ctx, n, k, u);
+  };
+  s.text = [f](const C& c) { return jointsText(f(c)); };
+  s.number = [](const C&) { return std::optional<double>(); };
+  s.count = [f](const C& c) { return static_cast<int>(f(c).size()); };
+  s.component = [f](const C& c, int i) { return std::optional<double>(f(c)[i]); };
+  s.is_set = [f](const C& c) { return f(c).size() > 0; };
+  s.written_unset = false;
   return s;
 }
 
@@ -471,6 +566,257 @@ const std::vector<Setting<ExpectConfig>>& expectSettings() {
   return s;
 }
 
+bool isFileNameChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.' || c == '-';
+}
+
+const std::vector<Setting<Scenario>>& topLevelSettings() {
+  using C = Scenario;
+  Setting<C> name = text<C>("name", RCMSIM_MEMBER(name), "string", "", 
+                            "a file-name token `[A-Za-z0-9_.-]+` (not `.` or `..`), used in "
+                            "output names",
+                            false);
+  name.check = [](const Checker& check, const std::string& k, const C& c) {
+    bool safe = !c.name.empty() && c.name != "." && c.name != "..";
+    for (char ch : c.name) safe = safe && isFileNameChar(ch);
+    if (!safe) check.fail(k, "'" + c.name + "' must be a file-name token [A-Za-z0-9_.-]+");
+  };
+  Setting<C> seed = integer<C>("seed", RCMSIM_MEMBER(seed), "",
+                 "every random draw of the run (the sensing noise) comes from it, one stream per "
+                 "sensor, so reruns are bit-identical and another seed gives other draws",
+                 {intAtLeast(0)});
+  seed.doc_unit = "integer";
+  static const std::vector<Setting<C>> s = {
+      name,
+      choice<C, Mode>("mode", RCMSIM_MEMBER(mode),
+                      "`kinematic`: no dynamics, the arm follows the command exactly; "
+                      "`dynamic`: MuJoCo, velocity servos and a compliant trocar"),
+      number<C>("duration", RCMSIM_MEMBER(duration), "s",
+                "an upper bound; the run ends earlier at the path's end", {kPositive}),
+      seed,
+  };
+  return s;
+}
+
+const std::vector<Setting<RobotConfig>>& robotSettings() {
+  using C = RobotConfig;
+  Setting<C> urdf = optionalText<C>(
+      "urdf", RCMSIM_MEMBER(urdf), "path", "the shipped Panda (`models/arm.urdf`)",
+      "the arm's URDF, relative to the scenario file (docs/robots.md): 6 or 7 "
+      "revolute/continuous joints from `base_link` to `tip_link`");
+  urdf.read = [](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& r) {
+    r.urdf = readString(ctx, n, k);
+    if (r.urdf.empty()) ctx.fail(k, "expected a path to a URDF file, got ''", n);
+    r.urdf_resolved = relativeToScenario(ctx, r.urdf);
+  };
+  urdf.text = [](const C& r) { return quotedYaml(absolutePath(r.urdf_resolved)); };
+
+  Setting<C> package_path = base<C>(
+      "package_path", "",
+      "folders searched for `package://NAME/...` meshes (relative to the scenario file), before "
+      "`ROS_PACKAGE_PATH` and the URDF's own folder",
+      {});
+  package_path.doc_unit = "list of folders";
+  package_path.default_doc = "none";
+  package_path.read = [](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& r) {
+    const YAML::Node list = n.IsScalar() ? YAML::Node(std::vector<std::string>{n.Scalar()}) : n;
+    if (!list.IsSequence()) ctx.fail(k, "expected a list of folders", n);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string d = readString(ctx, list[i], indexKey(k, i));
+      r.package_path.push_back(d);
+      r.package_path_resolved.push_back(relativeToScenario(ctx, d));
+    }
+  };
+  package_path.text = [](const C& r) {
+    std::string t = "[";
+    for (std::size_t i = 0; i < r.package_path_resolved.size(); ++i) {
+      t += (i ? ", " : "") + quotedYaml(absolutePath(r.package_path_resolved[i]));
+    }
+    return t + "]";
+  };
+  package_path.number = [](const C&) { return std::optional<double>(); };
+  package_path.is_set = [](const C& r) { return !r.package_path_resolved.empty(); };
+  package_path.written_unset = false;
+
+  Setting<C> initial_q = jointList<C>(
+      "initial_q", RCMSIM_MEMBER(initial_q), "rad",
+      "Panda: `[0, -0.3, 0, -2.2, 0, 2.0, 0.8]`; with `urdf` set: `auto`",
+      "one value per joint, each within its joint's limits; the initial tool tip must be outside "
+      "the body. `auto`: found with the tool along the normal, the tip 30-60 mm above the "
+      "incision, joints away from their limits (docs/robots.md); exit 2 with the reason when none "
+      "is found",
+      {kFinite});
+  initial_q.doc_unit = "rad, or `auto`";
+  initial_q.read = [](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& r) {
+    if (n.IsScalar() && n.Scalar() == "auto") {
+      r.initial_q_auto = true;
+      r.initial_q.resize(0);
+      return;
+    }
+    if (!n.IsSequence()) ctx.fail(k, "expected a list of joint angles (rad) or auto", n);
+    r.initial_q = readJoints(ctx, n, k, "rad");
+    r.initial_q_auto = false;
+  };
+  initial_q.text = [](const C& r) {
+    return r.initial_q_auto ? std::string("auto") : jointsText(r.initial_q);
+  };
+  initial_q.count = [](const C& r) {
+    return r.initial_q_auto ? 0 : static_cast<int>(r.initial_q.size());
+  };
+  initial_q.is_set = nullptr;
+  initial_q.written_unset = true;
+
+  Setting<C> friction = jointList<C>(
+      "joint_friction", RCMSIM_MEMBER(joint_friction), "N m", "",
+      "one number (every joint) or one per joint; Coulomb friction added to the URDF's "
+      "`<dynamics friction>` (MuJoCo `frictionloss`); dynamic only",
+      {inRange(0.0, 50.0)});
+  friction.per_joint = false;
+  friction.read = [](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& r) {
+    if (n.IsScalar()) {
+      r.joint_friction_all = readDouble(ctx, n, k, "N m");
+      r.joint_friction.resize(0);
+    } else {
+      r.joint_friction = readJoints(ctx, n, k, "N m");
+    }
+  };
+  friction.text = [](const C& r) {
+    return r.joint_friction.size() > 0 ? jointsText(r.joint_friction)
+                                       : yamlNumber(r.joint_friction_all);
+  };
+  friction.number = [](const C& r) { return std::optional<double>(r.joint_friction_all); };
+  friction.is_set = nullptr;
+  friction.written_unset = true;
+
+  static const std::vector<Setting<C>> s = {
+      urdf,
+      optionalText<C>("base_link", RCMSIM_MEMBER(base_link), "link name", "the URDF's root link",
+                      "where the chain starts; welded to the world at `base_pose`"),
+      optionalText<C>("tip_link", RCMSIM_MEMBER(tip_link), "link name",
+                      "the end of the single chain of moving joints",
+                      "where the chain ends; required when the tree branches (grippers, "
+                      "sensors)"),
+      package_path,
+      [] {
+        Setting<C> p = pose<C>("base_pose", RCMSIM_MEMBER(base_pose),
+                               "`{xyz, rpy}`: the base link's pose in the world (rpy: R = Rz Ry "
+                               "Rx)");
+        p.default_doc = "identity";
+        return p;
+      }(),
+      initial_q,
+      jointList<C>("limits.acceleration", RCMSIM_MEMBER(acceleration_limits), "rad/s^2",
+                   "Panda: `[15, 7.5, 10, 12.5, 15, 20, 20]` (Franka's published figures); with "
+                   "`urdf` set: each joint's URDF velocity limit / 0.2 s",
+                   "one value per joint; the joint acceleration limits of the command",
+                   {kPositive}),
+      jointList<C>("limits.jerk", RCMSIM_MEMBER(jerk_limits), "rad/s^3",
+                   "Panda: `[7500, 3750, 5000, 6250, 7500, 10000, 10000]` (Franka's); with "
+                   "`urdf` set: acceleration / 0.01 s",
+                   "one value per joint; the joint jerk limits", {kPositive}),
+      friction,
+  };
+  return s;
+}
+
+std::string pathShape(const PathConfig& p) {
+  return std::string("path.type '") + enumName(p.type) + "'";
+}
+
+const std::vector<Setting<PathConfig>>& pathSettings() {
+  using C = PathConfig;
+  const auto generated = [](const C& p) {
+    return p.type == PathType::kHelix || p.type == PathType::kCircle;
+  };
+  const auto only = [](Setting<C> s, std::function<bool(const C&)> applies) {
+    s.applies = std::move(applies);
+    return s;
+  };
+  Setting<C> points = base<C>("points", "m",
+                              "polyline only: a sequence of `[x, y, z]` points in `frame`", {});
+  points.default_doc = "(required for polyline)";
+  points.required = "path.type polyline";
+  points.block = true;
+  points.applies = [](const C& p) { return p.type == PathType::kPolyline; };
+  points.read = [](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& p) {
+    if (!n.IsSequence()) {
+      ctx.fail(k, "expected a sequence of [x, y, z] points (m), got " + describe(n), n);
+    }
+    p.points.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) p.points.push_back(readVector3(ctx, n[i], indexKey(k, i), "m"));
+  };
+  points.text = [](const C& p) {
+    std::string t;
+    for (const Eigen::Vector3d& x : p.points) {
+      t += "    - [" + yamlNumber(x.x()) + ", " + yamlNumber(x.y()) + ", " + yamlNumber(x.z()) + "]\n";
+    }
+    return t;
+  };
+  points.number = [](const C&) { return std::optional<double>(); };
+
+  Setting<C> file = base<C>("file", "",
+                            "csv only: the CSV file, relative to the scenario file's folder", {});
+  file.doc_unit = "path";
+  file.default_doc = "(required for csv)";
+  file.required = "path.type csv";
+  file.applies = [](const C& p) { return p.type == PathType::kCsv; };
+  file.read = [](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& p) {
+    p.file = readString(ctx, n, k);
+    const std::filesystem::path f(p.file);
+    p.file_resolved =
+        f.is_absolute() ? p.file : (std::filesystem::path(ctx.source).parent_path() / f).string();
+    p.points = readPathCsv(p.file_resolved, ctx.source);
+  };
+  file.text = [](const C& p) {
+    const std::string f = p.file_resolved.empty() ? p.file : p.file_resolved;
+    std::error_code ec;
+    const std::string abs = std::filesystem::absolute(f, ec).string();
+    return quotedYaml(ec ? f : abs);
+  };
+  file.number = [](const C&) { return std::optional<double>(); };
+
+  static const std::vector<Setting<C>> s = {
+      choice<C, PathFrame>("frame", RCMSIM_MEMBER(frame),
+                           "the frame of `points` and of the CSV rows (helix and circle are "
+                           "always in the trocar frame)"),
+      choice<C, PathType>("type", RCMSIM_MEMBER(type),
+                          "how the path is given: points, a generated helix or circle, or a CSV "
+                          "file; a key of another type is an error"),
+      number<C>("corner_radius", RCMSIM_MEMBER(corner_radius), "m",
+                "every corner of the polyline (given, generated or read) is replaced by a "
+                "circular arc of this radius tangent to both segments, sampled every 5 degrees; "
+                "the tangent length is capped at half of each adjacent segment. 0 keeps sharp "
+                "corners. The rounded polyline is the reference for the controller and for the "
+                "path error. With `control.limits: enforce` a sharp corner is followed as given, "
+                "the tip slowing through it (docs/command-limits.md); with `report` a sharp "
+                "corner is a step of the tool's angular velocity at the pivot, which the arm's "
+                "velocity servos follow with a transient RCM error (docs/dynamic-gains.md)",
+                {kNonNegative}),
+      points,
+      file,
+      only(number<C>("entry_depth", RCMSIM_MEMBER(helix.entry_depth), "m",
+                     "helix and circle: straight entry along -z before the turns", {kPositive}),
+           generated),
+      only(number<C>("radius", RCMSIM_MEMBER(helix.radius), "m", "helix and circle: the radius",
+                     {kPositive}),
+           generated),
+      only(number<C>("pitch", RCMSIM_MEMBER(helix.pitch), "m per turn",
+                     "helix only: descent per turn", {kPositive}),
+           [](const C& p) { return p.type == PathType::kHelix; }),
+      only(withComment(number<C>("turns", RCMSIM_MEMBER(helix.turns), "turns",
+                                 "helix and circle: the number of turns, may be fractional",
+                                 {kPositive}),
+                       ""),
+           generated),
+      only(integer<C>("points_per_turn", RCMSIM_MEMBER(helix.points_per_turn), "",
+                      "helix and circle: polyline points per turn (at most 1e6 points in all)",
+                      {intAtLeast(3)}),
+           generated),
+  };
+  return s;
+}
+
 std::string describeRules(const std::string& name, const std::vector<Rule>& rules) {
   std::string out;
   for (const Rule& r : rules) {
@@ -505,7 +851,11 @@ void appendInfo(std::vector<SettingInfo>& out, const std::string& section,
   const C defaults{};
   for (const auto& s : settings) {
     SettingInfo i;
-    i.key = section + "." + s.key;
+    i.section = section.empty() ? "top-level" : section;
+    i.key = detail::fullKey(section, s.key);
+    i.default_is_value = s.default_doc.empty();
+    i.per_joint = s.per_joint;
+    i.components = s.components;
     const bool is_enum = !s.choices.empty();
     i.unit = is_enum ? "enum" : !s.doc_unit.empty() ? s.doc_unit : (s.unit.empty() ? "1" : s.unit);
     i.default_text = !s.default_doc.empty() ? s.default_doc
@@ -522,11 +872,14 @@ void appendInfo(std::vector<SettingInfo>& out, const std::string& section,
 
 std::vector<SettingInfo> settingsTable() {
   std::vector<SettingInfo> out;
+  appendInfo(out, "", detail::topLevelSettings());
   appendInfo(out, "kinematic", detail::kinematicSettings());
   appendInfo(out, "control", detail::controlSettings());
   appendInfo(out, "physics", detail::physicsSettings());
+  appendInfo(out, "robot", detail::robotSettings());
   appendInfo(out, "tool", detail::toolSettings());
   appendInfo(out, "trocar", detail::trocarSettings());
+  appendInfo(out, "path", detail::pathSettings());
   appendInfo(out, "watchdog", detail::watchdogSettings());
   appendInfo(out, "output", detail::outputSettings());
   appendInfo(out, "sensing", detail::sensingSettings());
@@ -538,8 +891,7 @@ std::vector<SettingInfo> settingsTable() {
 std::vector<std::string> settingsSections() {
   std::vector<std::string> out;
   for (const SettingInfo& i : settingsTable()) {
-    const std::string section = i.key.substr(0, i.key.find('.'));
-    if (out.empty() || out.back() != section) out.push_back(section);
+    if (out.empty() || out.back() != i.section) out.push_back(i.section);
   }
   return out;
 }
@@ -548,9 +900,11 @@ std::string settingsMarkdown(const std::string& section) {
   std::string md =
       "| key | unit | default | range / meaning |\n|-----|------|---------|-----------------|\n";
   for (const SettingInfo& i : settingsTable()) {
-    if (i.key.rfind(section + ".", 0) != 0) continue;
-    md += "| `" + i.key.substr(section.size() + 1) + "` | " + i.unit + " | " + i.default_text +
-          " | " + (i.range.empty() ? "" : i.range + "; ") + i.doc + " |\n";
+    if (i.section != section) continue;
+    const std::string key =
+        i.key.rfind(section + ".", 0) == 0 ? i.key.substr(section.size() + 1) : i.key;
+    md += "| `" + key + "` | " + i.unit + " | " + i.default_text + " | " +
+          (i.range.empty() ? "" : i.range + "; ") + i.doc + " |\n";
   }
   return md;
 }

@@ -59,6 +59,17 @@ struct Setting {
   std::function<std::optional<double>(const C&)> number;
   /// a vector's component i for the rules
   std::function<std::optional<double>(const C&, int)> component;
+  /// a list of any length (per-joint lists): its number of components for the rules; unset:
+  /// `components` (3 for a vector, none for a scalar)
+  std::function<int(const C&)> count;
+  bool per_joint{false};  ///< one value per arm joint (the docs and tests say so)
+  /// a rule that is not a Rule (a name's characters, a pose's finiteness), given the full key
+  std::function<void(const Checker&, const std::string&, const C&)> check;
+  /// whether the setting belongs to the section's shape (a path key of one path.type); unset:
+  /// always. One that does not apply is an error when given, and is not checked or written.
+  std::function<bool(const C&)> applies;
+  std::string required;  ///< "path.type csv": missing while it applies is an error
+  bool block{false};     ///< `text` is lines below "key:" (a list of points), not a value
 };
 
 /// The `control` section's settings, in the order the scenario YAML writes them.
@@ -74,22 +85,53 @@ const std::vector<Setting<WatchdogConfig>>& watchdogSettings();
 const std::vector<Setting<OutputConfig>>& outputSettings();
 const std::vector<Setting<DisturbanceConfig>>& disturbanceSettings();
 const std::vector<Setting<ExpectConfig>>& expectSettings();
+/// The top-level keys (name, mode, duration, seed), `robot` and `path`.
+const std::vector<Setting<Scenario>>& topLevelSettings();
+const std::vector<Setting<RobotConfig>>& robotSettings();
+const std::vector<Setting<PathConfig>>& pathSettings();
+/// "path.type 'circle'": what decides which path keys apply.
+std::string pathShape(const PathConfig& p);
 
 /// The YAML text of a number (shortest round trip).
 std::string yamlNumber(double v);
 
-/// Reads every setting of `section` present in `node` (a map whose keys must be the settings'
-/// first key segments), into `c`.
+/// The full key of a setting ("control.lambda"; "name" at the top level, section "").
+inline std::string fullKey(const std::string& section, const std::string& key) {
+  return section.empty() ? key : section + "." + key;
+}
+
+/// The keys below the section: each setting's first segment, in table order.
 template <typename C>
-void readSettings(const YamlContext& ctx, const YAML::Node& node, const std::string& section,
-                  const std::vector<Setting<C>>& settings, C& c) {
+std::vector<std::string> settingHeads(const std::vector<Setting<C>>& settings) {
   std::vector<std::string> top;
   for (const Setting<C>& s : settings) {
     const std::string head = s.key.substr(0, s.key.find('.'));
     if (std::find(top.begin(), top.end(), head) == top.end()) top.push_back(head);
   }
-  checkKeys(ctx, node, section, top);
-  for (const std::string& head : top) {
+  return top;
+}
+
+/// Reads every setting of `section` present in `node` into `c`, in table order (so that a
+/// setting that decides the section's shape, path.type, is read before the keys it admits). A
+/// key given that does not apply is refused with `shape(c)` ("path.type 'circle'") and the keys
+/// that do; a required one missing is refused too. `node`'s own keys are not checked (see
+/// readSettings).
+template <typename C>
+void readPresentSettings(const YamlContext& ctx, const YAML::Node& node, const std::string& section,
+                         const std::vector<Setting<C>>& settings, C& c,
+                         const std::function<std::string(const C&)>& shape = {}) {
+  const auto applies = [&](const Setting<C>& s) { return !s.applies || s.applies(c); };
+  const auto refuse = [&](const Setting<C>& s, const YAML::Node& at) {
+    std::string keys;
+    for (const Setting<C>& o : settings) {
+      if (applies(o)) keys += (keys.empty() ? "" : ", ") + o.key;
+    }
+    ctx.fail(fullKey(section, s.key),
+             "is not a key of " + (shape ? shape(c) : std::string("this section")) +
+                 " (its keys: " + keys + ")",
+             at);
+  };
+  for (const std::string& head : settingHeads(settings)) {
     const YAML::Node child = node[head];
     if (!child.IsDefined()) continue;
     std::vector<const Setting<C>*> below;
@@ -98,89 +140,128 @@ void readSettings(const YamlContext& ctx, const YAML::Node& node, const std::str
     }
     if (below.empty()) {
       for (const Setting<C>& s : settings) {
-        if (s.key == head) s.read(ctx, child, section + "." + head, c);
+        if (s.key != head) continue;
+        if (!applies(s)) refuse(s, child);
+        s.read(ctx, child, fullKey(section, head), c);
       }
       continue;
     }
     std::vector<std::string> names;
     for (const Setting<C>* s : below) names.push_back(s->key.substr(head.size() + 1));
-    checkKeys(ctx, child, section + "." + head, names);
+    checkKeys(ctx, child, fullKey(section, head), names);
     for (const Setting<C>* s : below) {
       const YAML::Node n = child[s->key.substr(head.size() + 1)];
-      if (n.IsDefined()) s->read(ctx, n, section + "." + s->key, c);
+      if (!n.IsDefined()) continue;
+      if (!applies(*s)) refuse(*s, n);
+      s->read(ctx, n, fullKey(section, s->key), c);
+    }
+  }
+  for (const Setting<C>& s : settings) {
+    if (!s.required.empty() && applies(s) && !node[s.key].IsDefined()) {
+      ctx.fail(fullKey(section, s.key), "missing (required for " + s.required + ")", node);
     }
   }
 }
 
-/// Applies every setting's rules to `c`; `period` is control.period (s) for kEulerStable.
+/// Reads every setting of `section` present in `node` (a map whose keys must be the settings'
+/// first key segments), into `c`.
+template <typename C>
+void readSettings(const YamlContext& ctx, const YAML::Node& node, const std::string& section,
+                  const std::vector<Setting<C>>& settings, C& c,
+                  const std::function<std::string(const C&)>& shape = {}) {
+  checkKeys(ctx, node, section, settingHeads(settings));
+  readPresentSettings(ctx, node, section, settings, c, shape);
+}
+
+/// Applies one setting's rules to the value `v` of `key`.
+template <typename C>
+void checkRules(const Checker& check, const std::string& key, const Setting<C>& s, double v,
+                double period) {
+  for (const Rule& r : s.rules) {
+    switch (r.kind) {
+      case Rule::kPositive: check.positive(key, v, s.unit); break;
+      case Rule::kNonNegative: check.nonNegative(key, v, s.unit); break;
+      case Rule::kNegative: check.negative(key, v, s.unit); break;
+      case Rule::kAtMost: check.atMost(key, v, r.a, s.unit); break;
+      case Rule::kInRange: check.inRange(key, v, r.a, r.b, s.unit); break;
+      case Rule::kOpenClosed: check.inOpenClosed(key, v, r.a, r.b, s.unit); break;
+      case Rule::kEulerStable: check.eulerStable(key, v, period); break;
+      case Rule::kIntRange:
+        if (v < r.a || v > r.b) {
+          check.fail(key, formatNumber(v) + " must be an integer in [" + formatNumber(r.a) + ", " +
+                              formatNumber(r.b) + "]" + (s.unit.empty() ? "" : " " + s.unit));
+        }
+        break;
+      case Rule::kFinite: check.finite(key, v, s.unit); break;
+      case Rule::kEvenPixels: check.evenPixels(key, static_cast<int>(v)); break;
+      case Rule::kIntAtLeast:
+        if (v < r.a) {
+          check.fail(key, formatNumber(v) + " must be >= " + formatNumber(r.a) +
+                              (s.unit.empty() ? "" : " " + s.unit));
+        }
+        break;
+    }
+  }
+}
+
+/// Applies every setting's rules to `c` (its value, then each component of a vector or list,
+/// key[i], then its own check); `period` is control.period (s) for kEulerStable. A setting that
+/// does not apply is not checked.
 template <typename C>
 void checkSettings(const Checker& check, const std::string& section,
                    const std::vector<Setting<C>>& settings, const C& c, double period) {
   for (const Setting<C>& s : settings) {
-    for (int i = 0; i < s.components; ++i) {
-    const std::optional<double> v = s.components == 1 ? s.number(c) : s.component(c, i);
-    if (!v) continue;
-    const std::string key =
-        section + "." + s.key + (s.components == 1 ? "" : "[" + std::to_string(i) + "]");
-    for (const Rule& r : s.rules) {
-      switch (r.kind) {
-        case Rule::kPositive: check.positive(key, *v, s.unit); break;
-        case Rule::kNonNegative: check.nonNegative(key, *v, s.unit); break;
-        case Rule::kNegative: check.negative(key, *v, s.unit); break;
-        case Rule::kAtMost: check.atMost(key, *v, r.a, s.unit); break;
-        case Rule::kInRange: check.inRange(key, *v, r.a, r.b, s.unit); break;
-        case Rule::kOpenClosed: check.inOpenClosed(key, *v, r.a, r.b, s.unit); break;
-        case Rule::kEulerStable: check.eulerStable(key, *v, period); break;
-        case Rule::kIntRange:
-          if (*v < r.a || *v > r.b) {
-            check.fail(key, formatNumber(*v) + " must be an integer in [" + formatNumber(r.a) +
-                                ", " + formatNumber(r.b) + "]" + (s.unit.empty() ? "" : " " + s.unit));
-          }
-          break;
-        case Rule::kFinite: check.finite(key, *v, s.unit); break;
-        case Rule::kEvenPixels: check.evenPixels(key, static_cast<int>(*v)); break;
-        case Rule::kIntAtLeast:
-          if (*v < r.a) {
-            check.fail(key, formatNumber(*v) + " must be >= " + formatNumber(r.a) +
-                                (s.unit.empty() ? "" : " " + s.unit));
-          }
-          break;
+    if (s.applies && !s.applies(c)) continue;
+    const std::string key = fullKey(section, s.key);
+    if (const std::optional<double> v = s.number(c)) checkRules(check, key, s, *v, period);
+    const int n = s.count ? s.count(c) : (s.components > 1 ? s.components : 0);
+    for (int i = 0; i < n; ++i) {
+      if (const std::optional<double> v = s.component(c, i)) {
+        checkRules(check, key + "[" + std::to_string(i) + "]", s, *v, period);
       }
     }
-    }
+    if (s.check) s.check(check, key, c);
   }
 }
 
-/// Writes the section as YAML ("section:\n  key: value  # unit\n  sub:\n    key: ...").
+/// Writes the section as YAML ("section:\n  key: value  # unit\n  sub:\n    key: ..."); the
+/// top level (section "") is written without a header or indent.
 template <typename C>
 void writeSettings(std::ostream& y, const std::string& section,
                    const std::vector<Setting<C>>& settings, const C& c) {
-  bool any = false;
-  for (const Setting<C>& s : settings) any = any || s.written_unset || !s.is_set || s.is_set(c);
-  if (!any) return;  // a section of optional keys none of which is set
-  y << section << ":\n";
+  const auto written = [&](const Setting<C>& s) {
+    if (s.applies && !s.applies(c)) return false;
+    return s.written_unset || !s.is_set || s.is_set(c);
+  };
+  if (std::none_of(settings.begin(), settings.end(), written)) return;  // none set
+  const std::string pad = section.empty() ? "" : "  ";
+  if (!section.empty()) y << section << ":\n";
   std::string open;  // the subsection being written
   for (const Setting<C>& s : settings) {
-    if (!s.written_unset && s.is_set && !s.is_set(c)) continue;
+    if (!written(s)) continue;
     const auto dot = s.key.find('.');
     std::string name = s.key;
-    std::string indent = "  ";
+    std::string indent = pad;
     if (dot != std::string::npos) {
       const std::string head = s.key.substr(0, dot);
-      if (head != open) y << "  " << head << ":\n";
+      if (head != open) y << pad << head << ":\n";
       open = head;
       name = s.key.substr(dot + 1);
-      indent = "    ";
+      indent = pad + "  ";
     } else {
       open.clear();
     }
-    y << indent << name << ": " << s.text(c);
+    std::string comment;
     if (!s.comment.empty()) {
-      y << "  # " << s.comment;
+      comment = "  # " + s.comment;
     } else if (s.comment_unit && !s.unit.empty()) {
-      y << "  # " << s.unit;
+      comment = "  # " + s.unit;
     }
-    y << "\n";
+    if (s.block) {
+      y << indent << name << ":" << comment << "\n" << s.text(c);
+    } else {
+      y << indent << name << ": " << s.text(c) << comment << "\n";
+    }
   }
 }
 

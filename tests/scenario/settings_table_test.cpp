@@ -18,6 +18,17 @@ namespace rcmsim::scenario {
 namespace {
 
 const char* kMinimal = "name: t\npath:\n  points: [[0, 0, 0], [0, 0, -0.01]]\n";
+// a path whose type admits every generator key (entry_depth, radius, pitch, turns, ...)
+const char* kHelix = "name: t\npath:\n  type: helix\n";
+
+// the base file for a setting: the path's generator keys need a helix
+const char* baseFor(const std::string& key) {
+  for (const char* k : {"path.entry_depth", "path.radius", "path.pitch", "path.turns",
+                        "path.points_per_turn"}) {
+    if (key == k) return kHelix;
+  }
+  return kMinimal;
+}
 
 std::string docsBlock(const std::string& section) {
   std::ifstream in(std::string(RCMSIM_TEST_DIR) + "/../docs/scenario-format.md");
@@ -33,7 +44,11 @@ std::string docsBlock(const std::string& section) {
 }
 
 TEST(SettingsTable, TheDocsKeyTablesAreTheTables) {
-  EXPECT_EQ(settingsSections().size(), 10u);
+  // every section of a scenario file, the top-level keys included
+  EXPECT_EQ(settingsSections(),
+            (std::vector<std::string>{"top-level", "kinematic", "control", "physics", "robot",
+                                      "tool", "trocar", "path", "watchdog", "output", "sensing",
+                                      "disturbance", "expect"}));
   for (const std::string& section : settingsSections()) {
     SCOPED_TRACE(section);
     // `rcmsim info --settings` prints the same text: paste it between the markers
@@ -57,23 +72,33 @@ TEST(SettingsTable, EveryRuleRefusesAValueThatBreaksIt) {
       const double hi = std::stod(r.substr(r.find(", ") + 2));
       bad = std::to_string(hi + 1.0 + std::abs(hi));
     }
-    else if (r.rfind("integer >=", 0) == 0) bad = "0";
+    else if (r.rfind("integer >= ", 0) == 0) bad = std::to_string(std::stoi(r.substr(11)) - 1);
     else if (r.rfind("integer", 0) == 0) bad = "100000";
     else if (r.rfind("even", 0) == 0) bad = "17";
     ASSERT_FALSE(bad.empty()) << s.key << ": " << r;
+    // a per-joint list: the rule holds for each value, and the error names the one that breaks it
+    std::string bad_key = s.key;
+    if (s.per_joint) {
+      bad = "[" + bad + ", 1, 1, 1, 1, 1, 1]";
+      bad_key += "[0]";
+    } else if (s.components == 3) {
+      bad = "[0, " + bad + ", 0]";
+      bad_key += "[1]";
+    }
     SCOPED_TRACE(s.key + "=" + bad);
     try {
-      loadScenarioFromString(kMinimal, "t.yaml", {{s.key, bad}});
+      loadScenarioFromString(baseFor(s.key), "t.yaml", {{s.key, bad}});
       ADD_FAILURE() << "accepted";
     } catch (const ScenarioError& e) {
-      EXPECT_EQ(e.key(), s.key);
+      EXPECT_EQ(e.key(), bad_key);
+      EXPECT_NE(std::string(e.what()).find("must be"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("(set by --param)"), std::string::npos) << e.what();
     }
     // and a gain beyond the discrete loop's stability limit
     if (r.find("*period <= 2") != std::string::npos) {
       const std::string big = std::to_string(3.0 / period * (s.key == "control.beta" ? -1 : 1));
       try {
-        loadScenarioFromString(kMinimal, "t.yaml", {{s.key, big}});
+        loadScenarioFromString(baseFor(s.key), "t.yaml", {{s.key, big}});
         ADD_FAILURE() << "accepted " << big;
       } catch (const ScenarioError& e) {
         EXPECT_EQ(e.key(), s.key);
@@ -82,7 +107,7 @@ TEST(SettingsTable, EveryRuleRefusesAValueThatBreaksIt) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 20);
+  EXPECT_GE(checked, 40);
 }
 
 TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
@@ -90,11 +115,10 @@ TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
   for (const SettingInfo& s : settingsTable()) {
     SCOPED_TRACE(s.key);
     // a default given explicitly is accepted (derived defaults such as `-beta` are not values)
-    if (s.default_text.find('`') != std::string::npos && s.unit != "enum") continue;
-    if (s.default_text == "unset") continue;  // an optional threshold
+    if (!s.default_is_value) continue;
     std::string v = s.default_text;
     if (s.unit == "enum") v = v.substr(1, v.size() - 2);
-    EXPECT_NO_THROW(loadScenarioFromString(kMinimal, "t.yaml", {{s.key, v}}));
+    EXPECT_NO_THROW(loadScenarioFromString(baseFor(s.key), "t.yaml", {{s.key, v}}));
   }
   // every setting changed from its default, written and read back
   const Scenario changed = loadScenarioFromString(
@@ -113,6 +137,49 @@ TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
   EXPECT_EQ(toYaml(back).substr(toYaml(back).find("control:")),
             toYaml(changed).substr(toYaml(changed).find("control:")));
   EXPECT_EQ(d.control.period, 0.001);
+}
+
+// the sections with their own shapes (per-joint lists, auto, paths, a path type's keys) are
+// written and read back the same, whatever is set
+TEST(SettingsTable, RobotAndPathLoadBackTheSame) {
+  const auto body = [](const std::string& yaml) { return yaml.substr(yaml.find("\nname:")); };
+  const std::vector<std::vector<ParamOverride>> cases = {
+      {{"robot.urdf", "arm.urdf"}, {"robot.tip_link", "flange"}, {"robot.package_path", "[m]"},
+       {"robot.joint_friction", "[1, 2, 3, 4, 5, 6, 7]"},
+       {"robot.base_pose", "{xyz: [0.1, 0, 0], rpy: [0, 0, 0.5]}"}, {"seed", "9"},
+       {"name", "other"}, {"duration", "3.5"}},
+      {{"robot.initial_q", "auto"}, {"robot.limits.jerk", "[1, 2, 3, 4, 5, 6, 7]"},
+       {"robot.joint_friction", "0.25"}, {"path.type", "circle"}, {"path.radius", "0.004"},
+       {"path.points", "null"}},
+      {{"path.type", "helix"}, {"path.pitch", "0.002"}, {"path.turns", "1.5"},
+       {"mode", "kinematic"}, {"path.points", "null"}},
+      {{"path.frame", "world"}, {"path.corner_radius", "0.001"},
+       {"path.points", "[[0.55, 0, 0.25], [0.55, 0, 0.24], [0.56, 0, 0.23]]"}},
+  };
+  for (const auto& overrides : cases) {
+    SCOPED_TRACE(overrides.front().key);
+    // path.points: null leaves the minimal file's points out of a generated path
+    std::vector<ParamOverride> o;
+    for (const ParamOverride& p : overrides) {
+      if (p.key != "path.points" || p.value != "null") o.push_back(p);
+    }
+    const std::string base = o.size() == overrides.size()
+                                 ? std::string(kMinimal)
+                                 : std::string("name: t\npath: {}\n");
+    const Scenario a = loadScenarioFromString(base, "/tmp/t.yaml", o);
+    const Scenario b = loadScenarioFromString(toYaml(a), "/tmp/back.yaml");
+    EXPECT_EQ(body(toYaml(a)), body(toYaml(b)));
+    EXPECT_EQ(a.robot.initial_q_auto, b.robot.initial_q_auto);
+    EXPECT_EQ(a.robot.jointFriction(7), b.robot.jointFriction(7));
+    EXPECT_EQ(a.path.type, b.path.type);
+  }
+  // a set URDF drops the Panda's defaults that it does not give: auto, limits from the URDF
+  const Scenario custom =
+      loadScenarioFromString(kMinimal, "/tmp/t.yaml", {{"robot.urdf", "arm.urdf"}});
+  EXPECT_TRUE(custom.robot.initial_q_auto);
+  EXPECT_EQ(custom.robot.acceleration_limits.size(), 0);
+  EXPECT_EQ(custom.robot.urdf_resolved, "/tmp/arm.urdf");
+  EXPECT_EQ(toYaml(custom).find("acceleration:"), std::string::npos);
 }
 
 }  // namespace
