@@ -160,7 +160,7 @@ void Simulation::reset(std::optional<int> seed) {
                       ? std::string("mujoco-") + scenario::toString(s.physics.integrator)
                       : std::string(scenario::toString(s.kinematic.integration));
   m.has_trocar = plant_->hasTrocar();
-  m.limits_mode = control::toString(s.control.limits);
+  m.limits_mode = control::toString(s.control.limit_mode);
   m.seed = episode_seed;
   m.robot.name = robot_->description.name;
   m.robot.urdf = robot_->urdf_path;

@@ -10,30 +10,8 @@
 namespace rcmsim::run {
 
 control::ControllerConfig controllerConfigFor(const scenario::Scenario& s, const RobotSetup& robot) {
-  control::ControllerConfig c;
-  c.lambda = s.control.lambda;
-  c.approach_gain = s.control.approach_gain;
-  c.entry_alignment_gain = s.control.entry_alignment_gain;
-  c.beta = s.control.beta;
-  c.v_tissue = s.control.v_tissue;
-  c.approach_tolerance = s.control.approach_tolerance;
-  c.null_space = s.control.nullspace;
-  c.dls_max_damping = s.control.damping;
-  c.joint_limit_gain = s.control.joint_limit_gain;
-  c.limit_mode = s.control.limits;
-  c.limits = control::commandLimitsFor(robot.arm, robot.acceleration_limits, robot.jerk_limits);
-  c.period = s.control.period;
-  c.max_tip_speed = s.control.max_tip_speed;
-  c.max_tool_angular_speed = s.control.max_tool_angular_speed;
-  c.corner_tolerance = s.control.corner_tolerance;
-  c.method = s.control.method;
-  c.augmented.k_task = s.control.augmentedKTask();
-  c.augmented.k_rcm = s.control.augmentedKRcm();
-  c.augmented.damping = s.control.augmented_damping;
-  c.weighted.w_rcm = s.control.weighted_w_rcm;
-  c.weighted.w_path = s.control.weighted_w_path;
-  c.weighted.damping = s.control.weighted_damping;
-  return c;
+  return s.control.controllerConfig(
+      control::commandLimitsFor(robot.arm, robot.acceleration_limits, robot.jerk_limits));
 }
 
 sim::WorldConfig worldConfigFor(const scenario::Scenario& s, const RobotSetup& robot) {

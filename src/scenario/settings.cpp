@@ -303,17 +303,17 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
       number<C>("v_tissue", RCMSIM_MEMBER(v_tissue), "m/s", "tip speed along the path", {kPositive}),
       number<C>("approach_tolerance", RCMSIM_MEMBER(approach_tolerance), "m",
                 "the approach ends when the tip is this close to the incision point", {kPositive}),
-      choice<C, decltype(C::nullspace)>("nullspace", RCMSIM_MEMBER(nullspace),
+      choice<C, control::NullSpaceMethod>("nullspace", RCMSIM_MEMBER(null_space),
                 
                 "how the alignment task's null-space projector is built"),
-      number<C>("damping", RCMSIM_MEMBER(damping), "m",
+      number<C>("damping", RCMSIM_MEMBER(dls_max_damping), "m",
                 
                 "largest damping mu of the damped least-squares inverse J^T (J J^T + mu^2 I)^-1, reached at a singular Jacobian; mu is 0 while the smallest singular value of J is above 0.05 and grows smoothly below it (0: plain pseudo-inverse; mixed units of J)",
                 {kNonNegative}),
       number<C>("joint_limit_gain", RCMSIM_MEMBER(joint_limit_gain), "1/s",
                 
                 "joint-limit avoidance (secondary task); 0 turns it off", {kNonNegative, kEulerStable}),
-      choice<C, decltype(C::limits)>("limits", RCMSIM_MEMBER(limits),
+      choice<C, control::LimitMode>("limits", RCMSIM_MEMBER(limit_mode),
                 
                 "`enforce`: every joint command respects the velocity, acceleration and jerk limits from rest (the path speed is time-scaled, the approach capped, a per-joint safety net last); `report`: the paper's unlimited controller, the limits only measured. See docs/command-limits.md"),
       number<C>("max_tip_speed", RCMSIM_MEMBER(max_tip_speed), "m/s",
@@ -324,10 +324,10 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
                 
                 "enforce: the largest cut of a path vertex by the tip while its velocity turns there; the tip slows through each vertex as much as the joint limits need for it",
                 {kPositive}),
-      choice<C, decltype(C::incision_estimate)>("incision_estimate", RCMSIM_MEMBER(incision_estimate),
+      choice<C, IncisionEstimate>("incision_estimate", RCMSIM_MEMBER(incision_estimate),
                 
                 "`nominal`: the incision point is `trocar.position` (+ `disturbance.registration_error`), fixed; `measured` (dynamic only): the trocar's centre read each step (see `sensing`), its velocity fed forward; docs/disturbances.md"),
-      choice<C, decltype(C::method)>("method", RCMSIM_MEMBER(method), 
+      choice<C, control::ControlMethod>("method", RCMSIM_MEMBER(method), 
                 "the insertion law: `task_priority` (the paper), `augmented_jacobian` (Aghakhani et al. 2013), `weighted` (soft priority); the approach, phases, limits and metrics are shared. docs/controllers.md"),
       optionalNumber<C>("augmented.k_task", RCMSIM_MEMBER(augmented_k_task), &kTaskUsed, "`-beta`", "1/s",
                         
@@ -337,17 +337,17 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
                         
                 "`augmented_jacobian` only: the RCM point converges as `exp(-k_rcm t)`",
                         {kPositive, kEulerStable}),
-      number<C>("augmented.damping", RCMSIM_MEMBER(augmented_damping), "m",
+      number<C>("augmented.damping", RCMSIM_MEMBER(augmented.damping), "m",
                 
                 "`augmented_jacobian` only: damping of the augmented Jacobian below this smallest singular value (about the tip's depth past the incision)",
                 {kPositive, atMost(0.1)}),
-      number<C>("weighted.w_rcm", RCMSIM_MEMBER(weighted_w_rcm), "", 
+      number<C>("weighted.w_rcm", RCMSIM_MEMBER(weighted.w_rcm), "", 
                 "`weighted` only: weight of the RCM task",
                 {kPositive, atMost(1e6)}),
-      number<C>("weighted.w_path", RCMSIM_MEMBER(weighted_w_path), "",
+      number<C>("weighted.w_path", RCMSIM_MEMBER(weighted.w_path), "",
                 
                 "`weighted` only: weight of the tip-velocity task", {kPositive, atMost(1e6)}),
-      number<C>("weighted.damping", RCMSIM_MEMBER(weighted_damping), "m",
+      number<C>("weighted.damping", RCMSIM_MEMBER(weighted.damping), "m",
                 
                 "`weighted` only: Tikhonov damping of the weighted solve", {kPositive}),
   };

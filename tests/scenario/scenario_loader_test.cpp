@@ -169,13 +169,13 @@ TEST(ScenarioLoader, MinimalFileGetsTheDocumentedDefaults) {
   EXPECT_FALSE(s.output.video);
   EXPECT_TRUE(s.output.plots);
   EXPECT_EQ(s.output.log_every, 1);
-  EXPECT_EQ(s.control.nullspace, NullspaceMethod::Analytic);
+  EXPECT_EQ(s.control.null_space, NullspaceMethod::Analytic);
   EXPECT_EQ(s.physics.integrator, PhysicsIntegrator::kImplicitFast);
   EXPECT_FALSE(s.expect.rcm_error_max.has_value());
   const double q_default[7] = {0, -0.3, 0, -2.2, 0, 2.0, 0.8};
   for (int i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(s.robot.initial_q[i], q_default[i]);
   // command limits: enforced, with Franka's published Panda acceleration and jerk limits
-  EXPECT_EQ(s.control.limits, LimitsMode::Enforce);
+  EXPECT_EQ(s.control.limit_mode, LimitsMode::Enforce);
   const double acc[7] = {15, 7.5, 10, 12.5, 15, 20, 20};
   const double jerk[7] = {7500, 3750, 5000, 6250, 7500, 10000, 10000};
   for (int i = 0; i < 7; ++i) {
@@ -214,9 +214,9 @@ path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_tur
   const Scenario s = loadScenarioFromString(yaml, "all.yaml");
   EXPECT_EQ(s.name, "all-keys");
   EXPECT_EQ(s.kinematic.integration, KinematicIntegration::kJoint);
-  EXPECT_EQ(s.control.nullspace, NullspaceMethod::Svd);
+  EXPECT_EQ(s.control.null_space, NullspaceMethod::Svd);
   EXPECT_EQ(s.physics.integrator, PhysicsIntegrator::kImplicit);
-  EXPECT_DOUBLE_EQ(s.control.damping, 0.01);
+  EXPECT_DOUBLE_EQ(s.control.dls_max_damping, 0.01);
   EXPECT_DOUBLE_EQ(s.trocar.normalStiffness(), 800.0);
   EXPECT_DOUBLE_EQ(s.trocar.normalDamping(), 2.0);
   EXPECT_DOUBLE_EQ(s.watchdog.trocar_force_limit, 7.0);
@@ -229,7 +229,7 @@ path: {type: circle, entry_depth: 0.004, radius: 0.003, turns: 1, points_per_tur
   EXPECT_DOUBLE_EQ(*s.expect.path_progress_min, 0.99);
   EXPECT_EQ(s.path.type, PathType::kCircle);
   EXPECT_EQ(s.path.helix.points_per_turn, 16);
-  EXPECT_EQ(s.control.limits, LimitsMode::Report);
+  EXPECT_EQ(s.control.limit_mode, LimitsMode::Report);
   EXPECT_DOUBLE_EQ(s.control.max_tip_speed, 0.05);
   EXPECT_DOUBLE_EQ(s.control.max_tool_angular_speed, 0.5);
   EXPECT_DOUBLE_EQ(s.control.corner_tolerance, 1e-5);

@@ -57,7 +57,7 @@ TEST(ScenarioValidate, EachRangeCheckNamesItsKey) {
       {"control.beta", [](Scenario& s) { s.control.beta = -2500.0; }},
       {"control.v_tissue", [](Scenario& s) { s.control.v_tissue = -0.003; }},
       {"control.approach_tolerance", [](Scenario& s) { s.control.approach_tolerance = 0.0; }},
-      {"control.damping", [](Scenario& s) { s.control.damping = -1e-3; }},
+      {"control.damping", [](Scenario& s) { s.control.dls_max_damping = -1e-3; }},
       {"control.joint_limit_gain", [](Scenario& s) { s.control.joint_limit_gain = -1.0; }},
       {"physics.timestep", [](Scenario& s) { s.physics.timestep = 0.0; }},
       {"physics.timestep", [](Scenario& s) { s.physics.timestep = 0.0003; }},  // 1 ms / 0.3 ms

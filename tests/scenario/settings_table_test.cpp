@@ -130,8 +130,8 @@ TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
   EXPECT_EQ(back.control.lambda, 7.0);
   EXPECT_EQ(back.control.method, ControlMethodKind::Weighted);
   EXPECT_EQ(back.control.augmentedKTask(), 4.0);
-  EXPECT_EQ(back.control.weighted_w_rcm, 3.0);
-  EXPECT_EQ(back.control.limits, LimitsMode::Report);
+  EXPECT_EQ(back.control.weighted.w_rcm, 3.0);
+  EXPECT_EQ(back.control.limit_mode, LimitsMode::Report);
   EXPECT_EQ(back.sensing.command_delay, 3);
   EXPECT_EQ(back.sensing.joint_noise_std, 1e-5);
   EXPECT_EQ(toYaml(back).substr(toYaml(back).find("control:")),

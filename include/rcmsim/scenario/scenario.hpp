@@ -41,39 +41,37 @@ struct KinematicConfig {
   KinematicIntegration integration{KinematicIntegration::kPose};  // pose: flange pose from twist
 };
 
-/// `control:` section: the task controller's period and gains.
-struct ControlConfig {
-  double period{0.001};               // s, control period (> 0, <= 1)
-  double lambda{10.0};                // 1/s, alignment gain (> 0, lambda*period <= 2)
-  double approach_gain{0.3};          // 1/s, tip-to-incision gain, approach phase (> 0)
-  double entry_alignment_gain{0.3};   // 1/s, approach: turn the tool about R onto the path's
-                                      // first segment (>= 0; 0 = the paper's approach)
-  double beta{-10.0};                 // 1/s, return-to-path gain (< 0, |beta|*period <= 2)
-  double v_tissue{0.003};             // m/s, tip speed along the path (> 0)
-  double approach_tolerance{1.0e-4};  // m, approach ends when |tip - incision| < this (> 0)
-  NullspaceMethod nullspace{NullspaceMethod::Analytic};  // analytic | svd projector
-  double damping{0.05};          // m (mixed units of J), largest DLS damping, reached at a
-                                 // singular J; none while sigma_min(J) > 0.05 (>= 0)
-  double joint_limit_gain{0.2};  // 1/s, joint-limit avoidance (self-motion), >= 0
-  LimitsMode limits{LimitsMode::Enforce};  // enforce | report (docs/command-limits.md)
-  double max_tip_speed{0.02};            // m/s, approach: tip speed cap (> 0; enforce only)
-  double max_tool_angular_speed{0.3};    // rad/s, approach: tool angular speed cap (> 0)
-  double corner_tolerance{2.0e-6};       // m, largest cut of a path vertex by the turning tip
+/// `control:` section. It is the controller's own configuration (control::ControllerConfig:
+/// each key of the section sets one of its members, `limits` sets limit_mode), with a scenario's
+/// defaults, plus what only a scenario decides. The arm's command limits (`limits`) are filled
+/// in when the arm is read (run::controllerConfigFor).
+struct ControlConfig : control::ControllerConfig {
+  /// The scenario's defaults where they are not the library's (the library's are the paper's
+  /// experiment, 0.1 s and unlimited): a 1 kHz loop whose every command respects the arm's
+  /// limits.
+  ControlConfig() {
+    period = 0.001;                          // s (> 0, <= 1)
+    limit_mode = control::LimitMode::Enforce;  // docs/command-limits.md
+  }
   // nominal: trocar.position (+ registration error), fixed; measured: the trocar's position read
   // each step (dynamic mode; see sensing), docs/disturbances.md
   IncisionEstimate incision_estimate{IncisionEstimate::kNominal};
-  ControlMethodKind method{ControlMethodKind::TaskPriority};  // task_priority | augmented_jacobian | weighted
-  // control.augmented (augmented_jacobian only); unset: -beta and lambda, equal bandwidth
+  // control.augmented.k_task and k_rcm (augmented_jacobian only); unset: -beta and lambda, equal
+  // bandwidth. augmented.damping and the weighted gains are the base's members.
   std::optional<double> augmented_k_task;  // 1/s, tip return-to-path gain (> 0, k*period <= 2)
   std::optional<double> augmented_k_rcm;   // 1/s, RCM point gain (> 0, k*period <= 2)
-  double augmented_damping{5e-3};          // m, DLS damping of the augmented Jacobian (> 0)
-  // control.weighted (weighted only)
-  double weighted_w_rcm{10.0};     // 1, RCM task weight (> 0)
-  double weighted_w_path{1.0};     // 1, tip task weight (> 0)
-  double weighted_damping{5e-3};   // m, Tikhonov damping of the solve (> 0)
   /// k_task and k_rcm as used: the set values, else -beta and lambda.
   double augmentedKTask() const { return augmented_k_task.value_or(-beta); }
   double augmentedKRcm() const { return augmented_k_rcm.value_or(lambda); }
+  /// The controller's configuration for an arm with these command limits: this one, with
+  /// k_task and k_rcm resolved.
+  control::ControllerConfig controllerConfig(const control::CommandLimits& arm_limits) const {
+    control::ControllerConfig c = *this;
+    c.limits = arm_limits;
+    c.augmented.k_task = augmentedKTask();
+    c.augmented.k_rcm = augmentedKRcm();
+    return c;
+  }
 };
 /// `sensing:` section: what the controller reads, and how late (docs/disturbances.md).
 struct SensingConfig {
