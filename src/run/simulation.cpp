@@ -147,6 +147,11 @@ void Simulation::setMaxSimTime(std::optional<double> t_s) {
 
 void Simulation::reset(std::optional<int> seed) {
   const scenario::Scenario& s = scenario_;
+  // checked before anything is reset, so that a refused reset leaves the episode as it was
+  if (seed && *seed < 0) {
+    throw std::invalid_argument("Simulation::reset: seed " + std::to_string(*seed) +
+                                " must be an integer >= 0 (as the scenario's seed)");
+  }
   plant_->reset(robot_->initial_q);
   controller_->reset();
   commanded_->reset();

@@ -224,6 +224,12 @@ TEST(Simulation, ItsContractIsCheckedWithClearErrors) {
   sim.reset();
   EXPECT_FALSE(sim.done());
   EXPECT_EQ(sim.result().abort_reason, "");
+  // a negative seed is refused, and the episode is the one before it
+  ASSERT_TRUE(sim.step());
+  EXPECT_THROW(sim.reset(-1), std::invalid_argument);
+  EXPECT_EQ(sim.sample().k, 0);
+  ASSERT_TRUE(sim.step());
+  EXPECT_EQ(sim.sample().k, 1);
 }
 
 TEST(Simulation, AWatchdogTripIsFollowedByAControlledStopOfRecordedSteps) {

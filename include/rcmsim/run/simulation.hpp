@@ -68,7 +68,8 @@ class Simulation {
 
   /// Starts a new episode at t = 0: the arm at robot.initial_q at rest, the trocar at its anchor,
   /// the controller and every filter, delay and statistic at its start, the sensing noise seeded
-  /// with `seed` (default: the scenario's `seed`).
+  /// with `seed` (default: the scenario's `seed`; std::invalid_argument when < 0, the episode
+  /// left as it was).
   void reset(std::optional<int> seed = std::nullopt);
   /// Ends episodes at min(duration, t_s) instead of `duration` (nullopt: duration).
   void setMaxSimTime(std::optional<double> t_s);
