@@ -9,6 +9,7 @@
 
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/folder_run.hpp"
 #include "rcmsim/app/plot_collector.hpp"
 #include "rcmsim/app/run_folder.hpp"
 #include "rcmsim/app/html_report.hpp"
@@ -33,21 +34,6 @@ namespace fs = std::filesystem;
 
 namespace rcmsim::app {
 namespace {
-
-// fans one step out to several observers
-class ObserverList : public run::StepObserver {
- public:
-  void add(run::StepObserver* o) {
-    if (o) list_.push_back(o);
-  }
-  void onStep(const run::StepSample& s) override {
-    for (auto* o : list_) o->onStep(s);
-  }
-  bool empty() const { return list_.empty(); }
-
- private:
-  std::vector<run::StepObserver*> list_;
-};
 
 // keeps the last sample's joint angles and data, for `render`
 class LastSample : public run::StepObserver {
@@ -80,106 +66,43 @@ int runCommand(const Args& raw) {
 
   // every check that needs no output happens before the output folder is touched
   std::unique_ptr<run::Runner> runner;
-  std::string out_dir;
-  bool video = false, plots = true;
-  std::optional<double> max_time;
+  FolderRunOptions fo;
   try {
     const scenario::Scenario s = loadScenarioArgs(scenario_path, a.all("--param"));
-    video = (s.output.video || a.has("--video")) && !a.has("--no-video");
-    plots = s.output.plots && !a.has("--no-plots");
+    fo.video = (s.output.video || a.has("--video")) && !a.has("--no-video");
+    fo.plots = s.output.plots && !a.has("--no-plots");
     if (!a.value("--max-time").empty()) {
-      max_time = parseDouble(a.value("--max-time"), "--max-time");
-      if (!(*max_time > 0.0)) throw UsageError("--max-time " + a.value("--max-time") + " must be > 0 s");
+      fo.max_time = parseDouble(a.value("--max-time"), "--max-time");
+      if (!(*fo.max_time > 0.0)) throw UsageError("--max-time " + a.value("--max-time") + " must be > 0 s");
     }
-    const long long max_steps = a.value("--max-steps").empty()
-                                    ? run::kDefaultMaxControlSteps
-                                    : parsePositiveInt(a.value("--max-steps"), "--max-steps");
-    run::checkStepBudget(s, max_time, max_steps);
-    out_dir = a.value("--out", "runs/" + s.name);
-    checkOutputFolderUsable(out_dir);
+    if (!a.value("--max-steps").empty()) {
+      fo.max_steps = parsePositiveInt(a.value("--max-steps"), "--max-steps");
+    }
+    run::checkStepBudget(s, fo.max_time, fo.max_steps);
+    fo.out_dir = a.value("--out", "runs/" + s.name);
+    checkOutputFolderUsable(fo.out_dir);
     runner = std::make_unique<run::Runner>(s, a.value("--model-dir"));
-    if (plots) plot::findGnuplot();
-    if (video) {
-      checkVideoBudget(s, max_time ? std::min(*max_time, s.duration) : s.duration);
-      const render::VideoConfig vc = videoConfigFor(s);
-      vc.validate();
-      for (const auto& cam : {vc.camera, vc.closeup_camera}) cam.validateAgainst(runner->worldModel().get());
-      render::findExecutable("ffmpeg");
-    }
+    checkFolderRun(*runner, fo);
   } catch (const std::exception& e) {
     return failBeforeRun(e);
   }
 
-  const scenario::Scenario& s = runner->scenario();
   // what the URDF lacked or the model replaced (missing meshes, stand-in masses): one line each
   for (const std::string& w : runner->robot().warnings) std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
-  const RunFolder folder(out_dir);
+  fo.progress = !a.has("--quiet") && isatty(STDERR_FILENO);
+  installInterruptHandlers();
+  fo.stop = interruptFlag();
+  run::RunMetrics m;
   try {
-    folder.prepare();
-  } catch (const std::exception& e) {
+    m = runToFolder(*runner, fo);
+  } catch (const FolderError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kBadInput);
-  }
-
-  // observers: plots and video
-  const double t_end = max_time ? std::min(*max_time, s.duration) : s.duration;
-  const long long expected_steps = static_cast<long long>(t_end / s.control.period) + 1;
-  ObserverList observers;
-  std::unique_ptr<PlotCollector> collector;
-  if (plots) {
-    collector = std::make_unique<PlotCollector>(expected_steps);
-    observers.add(collector.get());
-  }
-  std::unique_ptr<VideoObserver> recorder;
-  const std::vector<Eigen::Vector3d> path_W = scenario::pathPointsWorld(s);
-  if (video) {
-    try {
-      recorder = std::make_unique<VideoObserver>(runner->worldModel(), videoConfigFor(s),
-                                                 out_dir + "/video.mp4", path_W, s.trocar.position);
-    } catch (const std::exception& e) {
-      printError(e.what());
-      return run::toInt(run::ExitCode::kBadInput);
-    }
-    observers.add(recorder.get());
-  }
-
-  run::RunOptions opt;
-  opt.out_dir = out_dir;
-  opt.progress = !a.has("--quiet") && isatty(STDERR_FILENO);
-  opt.max_sim_time = max_time;
-  if (!a.value("--max-steps").empty()) opt.max_steps = parsePositiveInt(a.value("--max-steps"), "--max-steps");
-  opt.observer = observers.empty() ? nullptr : &observers;
-
-  run::RunMetrics m;
-  installInterruptHandlers();
-  opt.stop = interruptFlag();
-  try {
-    m = runner->run(opt);
-    // the video is closed whatever happened, so that what was recorded stays playable; an
-    // encoder that failed on its last frames fails the run like one that failed mid-run
-    if (recorder) {
-      try {
-        recorder->finish();
-      } catch (const std::exception& e) {
-        if (m.completed) {
-          m.completed = false;
-          m.end_reason = "abort";
-          m.abort_reason = std::string("output failed: ") + e.what();
-        }
-      }
-    }
-    if (collector) folder.writeFigures(*collector, s);
-    folder.writeResults(s, &m);
   } catch (const std::exception& e) {
-    if (recorder) {
-      try {
-        recorder->finish();
-      } catch (...) {
-      }
-    }
     printError(std::string("run failed: ") + e.what());
     return run::toInt(run::ExitCode::kAborted);
   }
+  const std::string out_dir = fo.out_dir;
 
   std::fputs(run::metricsSummary(m).c_str(), stdout);
   std::printf("  outputs   : %s/\n", out_dir.c_str());

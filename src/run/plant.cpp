@@ -13,9 +13,14 @@ class KinematicWorld final : public Plant {
   KinematicWorld(const control::ArmModel& arm, control::PlantMode mode, double period,
                  const Eigen::Vector3d& p_WR)
       : plant_(arm, mode), period_(period), p_WR_(p_WR) {}
-  void reset(const control::JointVector& q0) override { plant_.reset(q0); }
+  void reset(const control::JointVector& q0) override {
+    plant_.reset(q0);
+    qd_ = control::JointVector::Zero(q0.size());
+  }
   control::JointVector q() const override { return plant_.q(); }
+  control::JointVector qd() const override { return qd_; }
   sim::StepStatus step(const control::JointVector& qd, const control::Twist& twist_E) override {
+    qd_ = qd;
     return plant_.step(qd, twist_E, period_) ? sim::StepStatus::kOk : sim::StepStatus::kNonFinite;
   }
   std::string failure(sim::StepStatus /*status*/, double /*t_s*/) const override {
@@ -33,6 +38,7 @@ class KinematicWorld final : public Plant {
   control::KinematicPlant plant_;
   double period_;
   Eigen::Vector3d p_WR_;
+  control::JointVector qd_;
 };
 
 class MujocoWorld final : public Plant {
@@ -45,6 +51,7 @@ class MujocoWorld final : public Plant {
     plant_.setTrocarMotion(motion_);
   }
   control::JointVector q() const override { return plant_.q(); }
+  control::JointVector qd() const override { return plant_.qd(); }
   sim::StepStatus step(const control::JointVector& qd, const control::Twist& /*twist_E*/) override {
     return plant_.step(qd);
   }

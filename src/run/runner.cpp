@@ -94,11 +94,25 @@ RunMetrics Runner::run(const RunOptions& opt) {
       sim_.abort("interrupted");
       break;
     }
-    if (!sim_.step()) break;
+    if (opt.command == nullptr) {
+      if (!sim_.step()) break;
+    } else {
+      const Observation& o = sim_.observation();
+      if (sim_.done()) break;  // the plant step to t_k failed
+      const control::JointVector* qd = nullptr;
+      try {
+        qd = &opt.command->command(o);
+      } catch (const std::exception& e) {
+        sim_.abort(std::string("controller failed: ") + e.what());
+        break;
+      }
+      if (!sim_.step(*qd)) break;
+    }
     const StepSample& sample = sim_.sample();
-    if (csv && sample.k % s.output.log_every == 0) {
+    if ((csv || opt.rows) && sample.k % s.output.log_every == 0) {
       fillTimeseriesRow(sample, row);
-      csv->write(row);
+      if (csv) csv->write(row);
+      if (opt.rows) opt.rows->onRow(row);
     }
     if (opt.observer) {
       try {

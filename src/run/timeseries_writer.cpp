@@ -28,34 +28,40 @@ std::size_t put(char* buf, std::size_t len, double x) {
   return static_cast<std::size_t>(res.ptr - buf);
 }
 
-std::size_t put(char* buf, std::size_t len, int x) {
-  if (len > 0) buf[len++] = ',';
-  const auto res = std::to_chars(buf + len, buf + 2048, x);
-  return static_cast<std::size_t>(res.ptr - buf);
-}
-
 }  // namespace
 
+int TimeseriesWriter::columnCount(int dof) { return 22 + 2 * dof; }
+
+int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
+  int n = 0;
+  out[n++] = r.t_s;
+  out[n++] = r.phase;
+  out[n++] = r.rcm_error_m;
+  out[n++] = r.path_error_m;
+  out[n++] = r.alignment_error;
+  out[n++] = r.tip_to_incision_m;
+  out[n++] = r.path_progress;
+  for (int i = 0; i < 3; ++i) out[n++] = r.p_WT[i];
+  for (int i = 0; i < r.q_rad.size(); ++i) out[n++] = r.q_rad[i];
+  for (int i = 0; i < r.qd_cmd_rad_s.size(); ++i) out[n++] = r.qd_cmd_rad_s[i];
+  out[n++] = r.trocar_force_n;
+  out[n++] = r.trocar_displacement_m;
+  out[n++] = r.status;
+  out[n++] = r.speed_scale;
+  out[n++] = r.limited ? 1.0 : 0.0;
+  out[n++] = r.belief_rcm_error_m;
+  out[n++] = r.belief_path_error_m;
+  for (int i = 0; i < 3; ++i) out[n++] = r.belief_p_WR[i];
+  return n;
+}
+
 std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
+  // one list of the columns: rowValues(); the integers among them (phase, status, limited)
+  // are written by to_chars as integers ("1", not "1.0")
+  std::array<double, 22 + 2 * control::kMaxArmDof> v{};
+  const int count = rowValues(r, v.data());
   std::size_t n = 0;
-  n = put(buf, n, r.t_s);
-  n = put(buf, n, r.phase);
-  n = put(buf, n, r.rcm_error_m);
-  n = put(buf, n, r.path_error_m);
-  n = put(buf, n, r.alignment_error);
-  n = put(buf, n, r.tip_to_incision_m);
-  n = put(buf, n, r.path_progress);
-  for (int i = 0; i < 3; ++i) n = put(buf, n, r.p_WT[i]);
-  for (int i = 0; i < r.q_rad.size(); ++i) n = put(buf, n, r.q_rad[i]);
-  for (int i = 0; i < r.qd_cmd_rad_s.size(); ++i) n = put(buf, n, r.qd_cmd_rad_s[i]);
-  n = put(buf, n, r.trocar_force_n);
-  n = put(buf, n, r.trocar_displacement_m);
-  n = put(buf, n, r.status);
-  n = put(buf, n, r.speed_scale);
-  n = put(buf, n, r.limited ? 1 : 0);
-  n = put(buf, n, r.belief_rcm_error_m);
-  n = put(buf, n, r.belief_path_error_m);
-  for (int i = 0; i < 3; ++i) n = put(buf, n, r.belief_p_WR[i]);
+  for (int i = 0; i < count; ++i) n = put(buf, n, v[static_cast<std::size_t>(i)]);
   buf[n++] = '\n';
   return n;
 }

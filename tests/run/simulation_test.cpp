@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "rcmsim/control/control_stack.hpp"
+#include "rcmsim/run/runner.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 #include "simulation_support.hpp"
 
@@ -250,6 +252,102 @@ TEST(Simulation, AWatchdogTripIsFollowedByAControlledStopOfRecordedSteps) {
   EXPECT_EQ(stop_samples, m.stop_steps);
   EXPECT_EQ(last_speed, 0.0);
   EXPECT_TRUE(m.admissible());
+}
+
+}  // namespace
+}  // namespace rcmsim::run
+
+namespace rcmsim::run {
+namespace {
+
+// the rows a run logs, kept in memory (what the Python API's timeseries holds)
+class KeptRows final : public TimeseriesSink {
+ public:
+  void onRow(const TimeseriesRow& row) override {
+    std::array<double, 64> v{};
+    const int n = TimeseriesWriter::rowValues(row, v.data());
+    rows.emplace_back(v.begin(), v.begin() + n);
+  }
+  std::vector<std::vector<double>> rows;
+};
+
+// commands from outside: the shipped controller's, until a given step, where it throws
+class ShippedUntil final : public CommandSource {
+ public:
+  ShippedUntil(const control::ControlStack& shipped, long long fail_at)
+      : mine_(shipped.arm(), shipped.tool(), shipped.path(), shipped.nominalIncisionPoint(),
+              shipped.config()),
+        fail_at_(fail_at) {}
+  const control::JointVector& command(const Observation& o) override {
+    if (o.k == fail_at_) throw std::runtime_error("lost the arm");
+    mine_.step(*o.q, out_);
+    return out_.qd_cmd;
+  }
+
+ private:
+  control::ControlStack mine_;
+  control::ControlStepResult out_;
+  long long fail_at_;
+};
+
+TEST(Runner, ACommandSourceIsScoredLikeTheControllerAndItsRowsAreTheCsvs) {
+  const scenario::Scenario s = load("default.yaml", {{"output.log_every", "7"}});
+  const std::string dir = ::testing::TempDir() + "/runner_command_source";
+  std::filesystem::create_directories(dir);
+  RunMetrics inside;
+  {
+    Runner r(s, RCMSIM_MODEL_DIR);
+    RunOptions opt;
+    opt.max_sim_time = 12.0;
+    inside = r.run(opt);
+  }
+  Runner r(s, RCMSIM_MODEL_DIR);
+  ShippedUntil source(dynamic_cast<const control::ControlStack&>(r.controller()), -1);
+  KeptRows rows;
+  RunOptions opt;
+  opt.max_sim_time = 12.0;
+  opt.out_dir = dir;
+  opt.rows = &rows;
+  opt.command = &source;
+  const RunMetrics m = r.run(opt);
+  EXPECT_EQ(m.controller, "external");
+  EXPECT_EQ(m.control_steps, inside.control_steps);
+  EXPECT_EQ(m.rcm_error_m.max(), inside.rcm_error_m.max());
+  EXPECT_EQ(m.path_error_m.rms(), inside.path_error_m.rms());
+  // every 7th step, and each row is the CSV's line, field for field
+  std::ifstream csv(dir + "/timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::size_t i = 0;
+  while (std::getline(csv, line)) {
+    ASSERT_LT(i, rows.rows.size());
+    std::stringstream fields(line);
+    std::string f;
+    std::size_t j = 0;
+    while (std::getline(fields, f, ',')) {
+      const double v = rows.rows[i][j++];
+      if (f.empty()) {
+        EXPECT_TRUE(std::isnan(v));
+      } else {
+        EXPECT_EQ(std::stod(f), v) << "row " << i << " field " << j;
+      }
+    }
+    EXPECT_EQ(j, rows.rows[i].size());
+    ++i;
+  }
+  EXPECT_EQ(i, rows.rows.size());
+  EXPECT_EQ(static_cast<long long>(i), (m.control_steps + 6) / 7);
+}
+
+TEST(Runner, ACommandSourceThatThrowsEndsTheRunThereWithItsReason) {
+  Runner r(load("default.yaml"), RCMSIM_MODEL_DIR);
+  ShippedUntil source(dynamic_cast<const control::ControlStack&>(r.controller()), 30);
+  RunOptions opt;
+  opt.command = &source;
+  const RunMetrics m = r.run(opt);
+  EXPECT_FALSE(m.completed);
+  EXPECT_EQ(m.abort_reason, "controller failed: lost the arm");
+  EXPECT_EQ(r.simulation().sample().k, 29);  // the last step it commanded
 }
 
 }  // namespace

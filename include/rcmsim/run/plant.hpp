@@ -22,6 +22,9 @@ class Plant {
   virtual void reset(const control::JointVector& q0) = 0;
   /// The true joint positions (rad).
   virtual control::JointVector q() const = 0;
+  /// The joint velocities (rad/s): the simulated ones (MuJoCo), or the last command the
+  /// kinematic plant followed (zero at rest).
+  virtual control::JointVector qd() const = 0;
   /// Advances one control period under the joint velocity command qd_cmd (rad/s) and the flange
   /// twist twist_E it realises (the kinematic pose plant integrates the twist).
   virtual sim::StepStatus step(const control::JointVector& qd_cmd, const control::Twist& twist_E) = 0;

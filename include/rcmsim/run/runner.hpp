@@ -18,6 +18,24 @@
 
 namespace rcmsim::run {
 
+/// Receives each row the run logs (every output.log_every-th step), as timeseries.csv would
+/// hold it; the Python API keeps them in memory.
+class TimeseriesSink {
+ public:
+  virtual ~TimeseriesSink() = default;
+  virtual void onRow(const TimeseriesRow& row) = 0;
+};
+
+/// Gives each step's command from outside the simulation (a Python controller): called with
+/// step k's observation, it returns qd_cmd (rad/s, one per joint), which the simulation scores
+/// through the scenario's command limits (Simulation::step(qd_cmd)). An exception it throws
+/// ends the run there, with abort_reason "controller failed: <what>".
+class CommandSource {
+ public:
+  virtual ~CommandSource() = default;
+  virtual const control::JointVector& command(const Observation& observation) = 0;
+};
+
 /// Options of Runner::run() that are not part of the scenario.
 struct RunOptions {
   std::string out_dir;            ///< folder for timeseries.csv and metrics.json; empty: no files
@@ -28,6 +46,8 @@ struct RunOptions {
   /// polled once per control step: non-zero ends the run there, with abort_reason "interrupted"
   /// (the CSV and the observers are closed as after any abort); not owned, may be null
   const std::atomic<int>* stop{nullptr};
+  TimeseriesSink* rows{nullptr};   ///< optional, not owned: the logged rows, CSV or not
+  CommandSource* command{nullptr};  ///< optional, not owned: commands from outside
 };
 
 /// Runs one scenario to its end: the step budget, the CSV, the observers, the progress line and

@@ -70,8 +70,14 @@ class TimeseriesWriter {
   /// The CSV header line (without newline).
   static std::string header(int dof = control::kMaxArmDof);
   /// Formats `row` as one CSV line with its newline into `buf` (at least 2048 chars); returns
-  /// the length.
+  /// the length. The fields are rowValues()'s, a non-finite one left empty.
   static std::size_t formatRow(const TimeseriesRow& row, char* buf);
+  /// The number of columns of a run of a `dof`-joint arm.
+  static int columnCount(int dof);
+  /// The row's values in header() order (phase, status and limited as numbers) into `out`
+  /// (columnCount(dof) of them, dof = row.q_rad.size()); returns how many. What the Python
+  /// API's timeseries arrays hold.
+  static int rowValues(const TimeseriesRow& row, double* out);
 
  private:
   struct Chunk {

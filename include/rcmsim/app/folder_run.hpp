@@ -1,0 +1,45 @@
+// One run into its output folder, with its figures and video: what `rcmsim run` does after its
+// arguments, and what the Python API's run(out=...) does.
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "rcmsim/run/runner.hpp"
+
+namespace rcmsim::app {
+
+/// How a folder run goes, beyond its scenario.
+struct FolderRunOptions {
+  std::string out_dir;          ///< the run folder (docs/outputs.md)
+  bool video{false};            ///< write video.mp4 (ffmpeg)
+  bool plots{true};             ///< write the figures (gnuplot)
+  std::optional<double> max_time;  ///< s, end the run earlier than `duration`
+  long long max_steps{run::kDefaultMaxControlSteps};  ///< the step budget
+  bool progress{false};         ///< the progress line on stderr
+  const std::atomic<int>* stop{nullptr};  ///< non-zero ends the run ("interrupted")
+  run::TimeseriesSink* rows{nullptr};     ///< the logged rows, besides timeseries.csv
+  run::CommandSource* command{nullptr};   ///< commands from outside (a Python controller)
+};
+
+/// The folder or the video could not be set up: nothing was run (exit status 2).
+class FolderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Every check of a folder run that writes nothing: the step budget, the folder usable (not a
+/// file, not a device), gnuplot when plots are asked for, the video's settings, cameras, frame
+/// budget and ffmpeg. Throws with a one-line message.
+void checkFolderRun(run::Runner& runner, const FolderRunOptions& options);
+
+/// Runs `runner` into options.out_dir: prepares the folder (an earlier run's outputs removed),
+/// streams timeseries.csv and the video, then writes the figures, metrics.json, report.html and
+/// scenario.yaml. Returns the metrics (an output that failed during the run is its abort
+/// reason). Throws FolderError when the folder or the video cannot be set up, and
+/// std::runtime_error when the run or a result file failed.
+run::RunMetrics runToFolder(run::Runner& runner, const FolderRunOptions& options);
+
+}  // namespace rcmsim::app
