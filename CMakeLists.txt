@@ -9,6 +9,26 @@ set(RCMSIM_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (empty: none); any report aborts")
 option(RCMSIM_FUZZ "Build the libFuzzer targets (needs clang; ctest -L fuzz runs them)" OFF)
 
+# the Python package (python/, docs/python.md): on by default where Debian's pybind11-dev and
+# python3-numpy are installed (tools/install-deps.sh), for the system python3 (not a pyenv or
+# venv one earlier on PATH: Debian's numpy is the system python's); off in a sanitizer build,
+# which python3 cannot load
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the python3 the package is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(rcmsim_python_default OFF)
+if(pybind11_FOUND AND Python3_FOUND AND NOT RCMSIM_SANITIZE AND NOT RCMSIM_FUZZ)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy"
+                  RESULT_VARIABLE rcmsim_numpy_missing OUTPUT_QUIET ERROR_QUIET)
+  if(rcmsim_numpy_missing EQUAL 0)
+    set(rcmsim_python_default ON)
+  endif()
+endif()
+option(RCMSIM_PYTHON "Build the Python package rcmsim (needs pybind11-dev, python3-numpy)"
+       ${rcmsim_python_default})
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -67,6 +87,11 @@ add_subdirectory(src/render)
 add_subdirectory(src/plot)
 add_subdirectory(src/app)
 add_subdirectory(src/cli)
+if(RCMSIM_PYTHON)
+  if(NOT pybind11_FOUND OR NOT Python3_FOUND)
+    message(FATAL_ERROR "RCMSIM_PYTHON=ON needs pybind11-dev and python3-dev (tools/install-deps.sh)")
+  endif()
+endif()
 
 if(RCMSIM_BUILD_TESTS)
   enable_testing()
@@ -78,6 +103,10 @@ endif()
 if(RCMSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(RCMSIM_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # install rules and the exported package, so that find_package(rcmsim) works

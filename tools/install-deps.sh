@@ -5,16 +5,19 @@
 # --fuzz adds clang and its runtime (libFuzzer), for a -DRCMSIM_FUZZ=ON build (docs/hardening.md).
 # --tests adds what only the test suite uses: Debian's chromium, which renders report.html
 #   headless in report_page_test; slurm-wlm, munge and parallel, for the cluster tests that run
-#   docs/sweeps.md's recipes (each test is skipped, saying so, without its packages).
+#   docs/sweeps.md's recipes (each test is skipped, saying so, without its packages);
+#   python3-pytest and python3-matplotlib, for the Python package's tests and examples.
+# pybind11-dev, python3-dev and python3-numpy build the Python package (docs/python.md).
 set -eu
 
 PACKAGES="build-essential cmake pkg-config git
 libmujoco-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libosmesa6-dev liblodepng-dev
-libgtest-dev googletest libbenchmark-dev ffmpeg python3 gnuplot-nox fonts-dejavu-core"
+libgtest-dev googletest libbenchmark-dev ffmpeg python3 gnuplot-nox fonts-dejavu-core
+pybind11-dev python3-dev python3-numpy"
 for arg in "$@"; do
   case "$arg" in
     --fuzz) PACKAGES="$PACKAGES clang libclang-rt-14-dev" ;;
-    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel" ;;
+    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel python3-pytest python3-matplotlib" ;;
     *) echo "install-deps: unknown option $arg (expected --fuzz or --tests)" >&2; exit 1 ;;
   esac
 done
