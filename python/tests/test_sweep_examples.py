@@ -4,6 +4,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 import rcmsim
 from conftest import SRC, cli, scenario_path
@@ -39,11 +40,10 @@ def test_compare_gives_the_rows_of_rcmsim_compare(tmp_path):
     assert list(rows["method"]) == ["task_priority", "weighted"]
 
 
-def test_a_bad_sweep_axis_fails_every_point_naming_the_key():
-    # as `rcmsim sweep` does today: each point is a bad scenario (status 2), its reason the key
-    rows = rcmsim.sweep(scenario_path("default"), {"control.lamda": [1, 2]})
-    assert list(rows["status"]) == [2.0, 2.0]
-    assert all("control.lamda" in r for r in rows["reason"])
+def test_a_misspelled_sweep_axis_raises_scenario_error_before_anything_runs(tmp_path):
+    with pytest.raises(rcmsim.ScenarioError, match="sweep axis control.lamda"):
+        rcmsim.sweep(scenario_path("default"), {"control.lamda": [1, 2]}, out=tmp_path / "x")
+    assert not (tmp_path / "x" / "sweep.csv").exists()
 
 
 def run_example(name, *args, cwd):

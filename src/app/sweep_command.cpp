@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
@@ -11,10 +12,41 @@
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/sweep_grid.hpp"
 #include "rcmsim/app/sweep_plot.hpp"
+#include "rcmsim/scenario/scenario_error.hpp"
 #include "rcmsim/app/sweep_runner.hpp"
 #include "rcmsim/run/exit_code.hpp"
 
 namespace rcmsim::app {
+
+namespace {
+
+// an axis none of whose values loads on the base scenario (a misspelled key, a value of the
+// wrong type throughout) is wrong as a whole: refused before anything runs, with the error of
+// its first value (exit 2); an axis with some good values only fails the points of the others
+void refuseAxesThatNeverLoad(const SweepGrid& grid, const std::string& scenario_path,
+                             const std::vector<std::string>& fixed) {
+  for (const SweepAxis& axis : grid.axes()) {
+    std::string first_error;
+    bool loads = false;
+    for (const std::string& value : axis.values) {
+      std::vector<std::string> params = fixed;
+      params.push_back(axis.key + "=" + value);
+      try {
+        (void)loadScenarioArgs(scenario_path, params);
+        loads = true;
+        break;
+      } catch (const scenario::ScenarioError& e) {
+        if (first_error.empty()) first_error = e.what();
+      }
+    }
+    if (!loads) {
+      throw std::invalid_argument("sweep axis " + axis.key + ": no value of it gives a valid " +
+                                  "scenario; the first: " + first_error);
+    }
+  }
+}
+
+}  // namespace
 
 int sweepCommand(const Args& raw) {
   ParsedArgs a;
@@ -56,6 +88,7 @@ int sweepCommand(const Args& raw) {
     const SweepGrid grid(axes);
     // the base scenario must be valid on its own (a bad grid value only fails its own point)
     (void)loadScenarioArgs(opt.scenario_path, opt.fixed);
+    refuseAxesThatNeverLoad(grid, opt.scenario_path, opt.fixed);
     checkOutputFolderUsable(opt.out_dir);
     std::filesystem::create_directories(opt.out_dir);
     installInterruptHandlers();

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <charconv>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -115,7 +116,10 @@ std::string runPoint(const SweepGrid& grid, long long point, const SweepOptions&
   row += std::string(",") + (m.completed ? "true" : "false") + "," + m.end_reason;
   row += std::string(",") + (m.reached_insertion ? "true" : "false");
   row += "," + num(m.sim_time_s) + "," + std::to_string(m.control_steps);
-  row += "," + num(m.approach_duration_s) + "," + num(m.path_progress);
+  // an approach that never ended has no duration: empty, not a false 0 (as in compare.csv and
+  // metrics.json's null)
+  row += "," + (m.reached_insertion ? num(m.approach_duration_s) : std::string()) + "," +
+         num(m.path_progress);
   // never measured (no insertion, no trocar): empty, not 0
   for (std::size_t i = 0; i < kStatColumns; ++i) row += "," + num(run::metricColumns()[i].value(m));
   return row;
@@ -151,7 +155,10 @@ std::map<long long, std::string> readPartialRows(const std::string& path, const 
   while (std::getline(in, line)) {
     // a row cut by the interrupt mid-write is not kept
     if (line.empty() || splitCsvRow(line).size() != fields) continue;
-    const long long point = std::stoll(line.substr(0, line.find(',')));
+    const std::string first = line.substr(0, line.find(','));
+    long long point = -1;
+    const auto r = std::from_chars(first.data(), first.data() + first.size(), point);
+    if (r.ec != std::errc() || r.ptr != first.data() + first.size()) continue;  // not a row
     if (point >= 0 && point < grid.size()) rows[point] = line;
   }
   return rows;

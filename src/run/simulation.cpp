@@ -69,6 +69,7 @@ struct Simulation::Episode {
   Observation obs{};
   bool in_insertion{false};
   double t_insertion_start{0.0};
+  long long k_insertion_start{0};  // its step
   long long k{-1};
   double t{0.0};
   long long settle_steps{0};
@@ -298,6 +299,7 @@ bool Simulation::advance(control::Controller& c) {
   if (!e.in_insertion && e.res.phase != control::Phase::Approach) {
     e.in_insertion = true;
     e.t_insertion_start = e.t;
+    e.k_insertion_start = e.k;
     e.m.reached_insertion = true;
     e.m.approach_duration_s = e.t;
     e.m.approach_final_tip_to_incision_m = e.res.tip_to_incision_m;  // as the controller saw it
@@ -467,9 +469,12 @@ RunMetrics Simulation::result() const {
   m.control_steps = e.k + 1;
   m.sim_time_s = e.t;
   // the insertion ends at the path's end, before the settle steps
+  // (0 exactly when no step of it elapsed: the difference of the times would round to +-4e-16)
+  const long long insertion_steps = e.k - e.k_insertion_start - e.settle_steps;
   m.insertion_duration_s =
-      e.in_insertion ? e.t - e.t_insertion_start - static_cast<double>(e.settle_steps) * period
-                     : 0.0;
+      e.in_insertion && insertion_steps > 0
+          ? e.t - e.t_insertion_start - static_cast<double>(e.settle_steps) * period
+          : 0.0;
   m.completed = m.abort_reason.empty();
   if (!m.completed) m.end_reason = "abort";
   evaluateExpect(scenario_.expect, m);

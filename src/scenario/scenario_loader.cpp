@@ -3,6 +3,7 @@
 #include "rcmsim/io/input_file.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +40,12 @@ std::vector<KeySegment> splitKeyPath(const std::string& key) {
       if (close == std::string::npos || close == i + 1 || segments.empty()) bad("bad [index]");
       const std::string digits = key.substr(i + 1, close - i - 1);
       if (digits.find_first_not_of("0123456789") != std::string::npos) bad("bad [index]");
-      segments.push_back({"", static_cast<std::size_t>(std::stoul(digits)), true});
+      std::size_t index = 0;
+      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (r.ec != std::errc() || index > 1000000) {
+        bad("index [" + digits + "] is out of range (at most 1000000)");
+      }
+      segments.push_back({"", index, true});
       i = close + 1;
       if (i < key.size() && key[i] == '.') {
         ++i;

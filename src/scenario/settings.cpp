@@ -415,8 +415,9 @@ const std::vector<Setting<ToolConfig>>& toolSettings() {
   using C = ToolConfig;
   static const std::vector<Setting<C>> s = {
       number<C>("length", RCMSIM_MEMBER(length), "m", "mount origin to tip, along the mount "
-                "frame's +z", {kPositive}),
-      number<C>("radius", RCMSIM_MEMBER(radius), "m", "< `length`; shaft radius", {kPositive}),
+                "frame's +z", {kPositive, atMost(2.0)}),
+      number<C>("radius", RCMSIM_MEMBER(radius), "m", "< `length`; shaft radius",
+                {kPositive, atMost(0.02)}),
       pose<C>("mount", RCMSIM_MEMBER(mount),
               "`{xyz, rpy}`: the tool frame in the tip link's frame (for the Panda: the `flange` "
               "link); the shaft runs along its +z"),
@@ -452,7 +453,7 @@ const std::vector<Setting<TrocarConfig>>& trocarSettings() {
       number<C>("damping", RCMSIM_MEMBER(damping), "N s/m", "lateral mount damping",
                 {kNonNegative}),
       number<C>("clearance", RCMSIM_MEMBER(clearance), "m",
-                "radial gap between the trocar ring and the shaft", {kNonNegative}),
+                "radial gap between the trocar ring and the shaft", {kNonNegative, atMost(0.01)}),
       optionalNumber<C>("normal_stiffness", RCMSIM_MEMBER(normal_stiffness), &normalStiffnessUsed,
                         "= `stiffness`", "N/m", "mount stiffness along the normal", {kPositive}),
       optionalNumber<C>("normal_damping", RCMSIM_MEMBER(normal_damping), &normalDampingUsed,

@@ -2,6 +2,10 @@
 // failed point is recorded without stopping the sweep.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include "cli_test_util.hpp"
@@ -53,13 +57,65 @@ TEST(CliSweep, MalformedOptionsAreABadCommandLine) {
   EXPECT_EQ(rcmsim(base + "--param control.beta=-10,-5 --shard 3/2 --out '" + (tmp / "a") + "'", tmp).status, 1);
   EXPECT_EQ(rcmsim(base + "--param control.beta=1:2:x --out '" + (tmp / "b") + "'", tmp).status, 1);
   EXPECT_EQ(rcmsim(base + "--param control.beta --out '" + (tmp / "c") + "'", tmp).status, 1);
-  // a well-formed option naming a key that does not exist fails every point: exit 4, reason shown
+  // a well-formed option naming a key that does not exist is bad input, refused before any
+  // point runs (exit 2), the reason shown
   const CommandResult all = rcmsim(base + "--param control.lamda=1,2 --out '" + (tmp / "d") + "'", tmp);
-  EXPECT_EQ(all.status, 4) << all.err;
+  EXPECT_EQ(all.status, 2) << all.err;
   EXPECT_NE(all.err.find("did you mean 'lambda'"), std::string::npos) << all.err;
   // for run: '--param KEY' without '=' is a bad command line, a bad value is bad input
   EXPECT_EQ(rcmsim("run '" + kScenarios + "paper_replication.yaml' --param control.beta --out '" + (tmp / "e") + "'", tmp).status, 1);
   EXPECT_EQ(rcmsim("run '" + kScenarios + "paper_replication.yaml' --param control.beta=abc --out '" + (tmp / "f") + "'", tmp).status, 2);
+}
+
+TEST(CliSweep, AnAxisNoValueOfWhichLoadsIsRefusedBeforeAnythingRuns) {
+  ScratchDir tmp("sweep_axis");
+  // a misspelled key: every point would fail; the sweep is bad input (exit 2), not a failed
+  // threshold (4), and nothing is written
+  const CommandResult r = rcmsim("sweep '" + kScenarios + "default.yaml' --quiet --param "
+                                 "control.lamda=1,2 --out '" + (tmp / "out") + "'", tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(countOf(r.err, "\n"), 1) << r.err;
+  EXPECT_NE(r.err.find("sweep axis control.lamda: no value of it gives a valid scenario; the "
+                       "first: "),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'lambda'?"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(tmp / "out") / "sweep.csv"));
+  // an axis with one good value runs: its bad value fails its own points only
+  const CommandResult some = rcmsim("sweep '" + kScenarios + "default.yaml' --quiet --param "
+                                    "control.beta=3,-5 --set duration=0.5 --out '" + (tmp / "some") +
+                                    "'", tmp);
+  EXPECT_EQ(some.status, 4) << some.err;
+  EXPECT_NE(some.err.find("the first: point 0: " + kScenarios + "default.yaml: control.beta: 3 must be < 0"),
+            std::string::npos) << some.err;
+}
+
+TEST(CliSweep, ARunThatNeverInsertsHasEmptyCellsNotFalseZeros) {
+  ScratchDir tmp("sweep_never");
+  const CommandResult r = rcmsim("sweep '" + kScenarios + "default.yaml' --quiet --no-plots "
+                                 "--param control.approach_gain=0.001,0.002 --set duration=1 "
+                                 "--out '" + (tmp / "out") + "'", tmp);
+  ASSERT_EQ(r.status, 4) << r.err;
+  const std::string csv = readFile(tmp / "out/sweep.csv");
+  const std::string header = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
+  std::vector<std::string> names, cells;
+  std::stringstream h(header);
+  for (std::string f; std::getline(h, f, ',');) names.push_back(f);
+  const std::string row0 = csv.substr(csv.find("\n0,") + 1, csv.find('\n', csv.find("\n0,") + 1) - csv.find("\n0,") - 1);
+  // the reason holds no comma here: a plain split finds the cells
+  std::stringstream c(row0);
+  for (std::string f; std::getline(c, f, ',');) cells.push_back(f);
+  cells.resize(names.size());
+  const auto cell = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return cells[i];
+    }
+    return std::string("(no column)");
+  };
+  EXPECT_EQ(cell("reached_insertion"), "false");
+  EXPECT_EQ(cell("approach_duration_s"), "");
+  EXPECT_EQ(cell("rcm_error_max_m"), "");
+  EXPECT_EQ(cell("path_progress"), "0");
+  EXPECT_EQ(cell("sim_time_s"), "1");
 }
 
 TEST(CliSweep, MergeRejectsIncompleteShards) {

@@ -352,3 +352,22 @@ TEST(Runner, ACommandSourceThatThrowsEndsTheRunThereWithItsReason) {
 
 }  // namespace
 }  // namespace rcmsim::run
+
+namespace rcmsim::run {
+namespace {
+
+TEST(Simulation, AnInsertionOfNoStepLastsExactlyZero) {
+  // a 2e-9 m path: the path's end is reached in the step the insertion starts; the difference
+  // of the two times rounded to +-1e-15 s before ("-0.000 s")
+  scenario::Scenario s = scenario::loadScenarioFromString(
+      "name: tiny\nmode: kinematic\npath:\n  points: [[0, 0, 0], [0, 0, -2e-9]]\n", "tiny.yaml");
+  Simulation sim(s, RCMSIM_MODEL_DIR);
+  while (!sim.done()) sim.step();
+  const RunMetrics m = sim.result();
+  ASSERT_TRUE(m.reached_insertion);
+  EXPECT_EQ(m.insertion_duration_s, 0.0);
+  EXPECT_FALSE(std::signbit(m.insertion_duration_s));
+}
+
+}  // namespace
+}  // namespace rcmsim::run

@@ -456,6 +456,17 @@ TEST(ScenarioOverrides, AreTypeAndRangeCheckedLikeFileValues) {
   const std::string index = errorOf({"robot.initial_q[7]", "0"});
   EXPECT_EQ(index.rfind("robot.initial_q[7] | ", 0), 0u) << index;
 
+  // an index too large for any number type: one line naming the key, not the C++ library's
+  // text ("stoul")
+  try {
+    loadScenario(kScenarioDir + "/default.yaml", {{"robot.initial_q[99999999999999999999]", "0"}});
+    ADD_FAILURE() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--param: robot.initial_q[99999999999999999999]: malformed key path: index "
+              "[99999999999999999999] is out of range (at most 1000000)");
+  }
+
   const std::string nan = errorOf({"tool.length", ".nan"});
   EXPECT_EQ(nan.rfind("tool.length | ", 0), 0u) << nan;
 
