@@ -30,6 +30,8 @@ ParsedArgs ParsedArgs::parse(const std::vector<std::string>& args, const std::se
         if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
         val = args[++i];
       }
+      // an empty value (--junit '', --tolerance=) is never meant: no option takes one
+      if (val.empty()) throw UsageError(a + " needs a value, got ''");
       auto& list = p.values[a];
       if (!list.empty() && !repeatable.count(a)) throw UsageError(a + " given twice");
       list.push_back(val);

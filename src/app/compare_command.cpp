@@ -49,6 +49,12 @@ const std::vector<std::string>& knownMethods() {
 
 std::vector<std::string> parseMethods(const std::string& list) {
   std::vector<std::string> out;
+  // "a,", ",a" and "a,,b" name an empty method: a typo, not a shorter list
+  if (list.empty() || list.front() == ',' || list.back() == ',' ||
+      list.find(",,") != std::string::npos) {
+    throw UsageError("--methods: '" + list + "' has an empty name (expected NAME[,NAME...] of " +
+                     scenario::enumNameList<scenario::ControlMethodKind>() + ")");
+  }
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ',')) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -17,7 +18,16 @@ namespace rcmsim::app {
 scenario::Scenario loadScenarioArgs(const std::string& path, const std::vector<std::string>& params) {
   std::vector<scenario::ParamOverride> overrides;
   overrides.reserve(params.size());
-  for (const auto& p : params) overrides.push_back(scenario::parseParamOverride(p));
+  for (const auto& p : params) {
+    overrides.push_back(scenario::parseParamOverride(p));
+    // the same key twice is a typo or a script bug: the last one would win without a word
+    for (std::size_t i = 0; i + 1 < overrides.size(); ++i) {
+      if (overrides[i].key == overrides.back().key) {
+        throw UsageError("--param " + overrides.back().key + " given twice ('" + overrides[i].value +
+                         "' and '" + overrides.back().value + "')");
+      }
+    }
+  }
   return scenario::loadScenario(path, overrides);
 }
 

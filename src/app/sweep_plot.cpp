@@ -271,12 +271,17 @@ int sweepPlotCommand(const Args& raw) {
     o.x_key = a.value("--x");
     o.y_key = a.value("--y");
     o.log_scale = a.has("--log") ? 1 : a.has("--linear") ? 0 : -1;
-    if (!a.value("--width").empty())
-      o.width =
-          static_cast<int>(std::min(100000LL, parsePositiveInt(a.value("--width"), "--width")));
-    if (!a.value("--height").empty())
-      o.height =
-          static_cast<int>(std::min(100000LL, parsePositiveInt(a.value("--height"), "--height")));
+    // out-of-range option values are a bad command line (exit 1), as everywhere
+    const auto pixels = [&](const char* option, long long lo) {
+      const long long v = parsePositiveInt(a.value(option), option);
+      if (v < lo || v > 4096) {
+        throw UsageError(std::string(option) + ": " + a.value(option) + " must be in [" +
+                         std::to_string(lo) + ", 4096] px");
+      }
+      return static_cast<int>(v);
+    };
+    if (!a.value("--width").empty()) o.width = pixels("--width", 300);
+    if (!a.value("--height").empty()) o.height = pixels("--height", 200);
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);

@@ -2,6 +2,8 @@
 // output folder. The fixtures are the scenario loader's (tests/scenario/bad).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -159,6 +161,36 @@ TEST(CliUsage, UnknownCommandAndOptionExitOne) {
   const CommandResult h = rcmsim("--help", tmp);
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.out.find("Exit status"), std::string::npos);
+}
+
+TEST(CliUsage, EmptyRepeatedAndOutOfRangeOptionValuesExitOneNamingTheOption) {
+  ScratchDir tmp("usage_values");
+  const std::string scenario = "'" + kScenarios + "default.yaml'";
+  struct Case {
+    std::string args, words;
+  };
+  const std::vector<Case> cases = {
+      {"test " + scenario + " --junit ''", "--junit needs a value, got ''"},
+      {"test " + scenario + " --baseline " + (tmp / "b") + " --tolerance=", "--tolerance needs a value"},
+      {"run " + scenario + " --out ''", "--out needs a value, got ''"},
+      {"compare " + scenario + " --out " + (tmp / "c") + " --methods task_priority,",
+       "--methods: 'task_priority,' has an empty name"},
+      {"compare " + scenario + " --out " + (tmp / "c") + " --methods ,weighted", "has an empty name"},
+      {"run " + scenario + " --param control.beta=-5 --param control.beta=-6 --out " + (tmp / "r"),
+       "--param control.beta given twice ('-5' and '-6')"},
+      {"sweep-plot " + (tmp / "none.csv") + " --metric rcm_error_max_m --out " + (tmp / "h.png") +
+           " --width 1",
+       "--width: 1 must be in [300, 4096] px"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const CommandResult r = rcmsim(c.args, tmp);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp / "r"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "c"));
 }
 
 }  // namespace
