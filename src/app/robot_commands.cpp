@@ -128,9 +128,13 @@ int exportMjcfCommand(const Args& raw) {
     a = parseCommandArgs("export-mjcf", raw);
     if (a.positional.size() != 1) throw UsageError("export-mjcf needs exactly one SCENARIO file");
     if (a.value("--out").empty()) throw UsageError("export-mjcf needs --out FILE.xml");
+    (void)checkOutputFile(a.value("--out"), "--out");
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::runtime_error& e) {  // the output's folder: bad input
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
   }
   try {
     const std::string dir = a.value("--model-dir").empty() ? run::findModelDir() : a.value("--model-dir");

@@ -173,11 +173,17 @@ int renderCommand(const Args& raw) {
     if (ext != ".png" && ext != ".PNG") {
       throw UsageError("--out " + out + ": render writes PNG images; name the file *.png");
     }
+    try {
+      (void)run::resolveOutputFile(out);  // a device, pipe or folder is refused before the run
+    } catch (const run::OutputPathError& e) {
+      throw UsageError(std::string("--out: ") + e.what());
+    }
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
   }
-  const std::string png = a.value("--out");
+  // a symbolic link is followed: its target gets the frame
+  const std::string png = run::resolveOutputFile(a.value("--out"));
   try {
     const scenario::Scenario s = loadScenarioArgs(a.positional[0], a.all("--param"));
     const fs::path parent = fs::absolute(png).parent_path();

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "rcmsim/app/arg_parser.hpp"
+#include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -46,6 +47,28 @@ void checkOutputFolderUsable(const std::string& dir) {
   if (access(probe.c_str(), W_OK | X_OK) != 0) {
     throw std::runtime_error(dir + ": output folder: '" + probe.string() + "' is not writable");
   }
+}
+
+std::string checkOutputFile(const std::string& path, const std::string& option) {
+  std::string target;
+  try {
+    target = run::resolveOutputFile(path);
+  } catch (const run::OutputPathError& e) {
+    throw UsageError(option + ": " + e.what());
+  }
+  std::error_code ec;
+  fs::path folder = fs::path(target).parent_path();
+  if (folder.empty()) folder = ".";
+  // a folder that is missing or not writable is bad input (exit 2), as for a run's --out DIR
+  if (!fs::is_directory(folder, ec)) {
+    throw std::runtime_error(option + ": " + path + ": the folder " + folder.string() +
+                             " does not exist");
+  }
+  if (access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw std::runtime_error(option + ": " + path + ": the folder " + folder.string() +
+                             " is not writable");
+  }
+  return target;
 }
 
 void checkVideoBudget(const scenario::Scenario& s, double t_end) {

@@ -6,6 +6,7 @@
 
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/regression_suite.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
@@ -59,9 +60,14 @@ int testCommand(const Args& raw) {
         throw UsageError("--tolerance " + a.value("--tolerance") + " must be >= 0");
     }
     junit = a.value("--junit");
+    // checked before the suite runs: a missing folder or a device fails now, not at the end
+    if (!junit.empty()) junit = checkOutputFile(junit, "--junit");
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::runtime_error& e) {  // the output's folder: bad input
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
   }
   std::vector<SuiteCase> cases;
   try {

@@ -143,10 +143,14 @@ int sweepMergeCommand(const Args& raw) {
   try {
     a = parseCommandArgs("sweep-merge", raw);
     if (a.value("--out").empty()) throw UsageError("sweep-merge needs --out FILE.csv");
+    (void)checkOutputFile(a.value("--out"), "--out");
     if (a.positional.empty()) throw UsageError("sweep-merge needs at least one SHARD.csv");
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::runtime_error& e) {  // the output's folder: bad input
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
   }
   try {
     mergeSweepCsvs(a.positional, a.value("--out"));

@@ -1,5 +1,7 @@
 #include "rcmsim/app/sweep_plot.hpp"
 
+#include "rcmsim/app/scenario_input.hpp"
+
 #include "rcmsim/app/csv_record.hpp"
 #include "rcmsim/io/input_file.hpp"
 
@@ -261,11 +263,13 @@ const std::vector<std::string>& defaultSweepHeatmapMetrics() {
 int sweepPlotCommand(const Args& raw) {
   ParsedArgs a;
   SweepPlotOptions o;
+  std::string out;
   try {
     a = parseCommandArgs("sweep-plot", raw);
     if (a.positional.size() != 1) throw UsageError("sweep-plot needs exactly one SWEEP.csv");
     if (a.value("--metric").empty()) throw UsageError("sweep-plot needs --metric COLUMN");
     if (a.value("--out").empty()) throw UsageError("sweep-plot needs --out FILE.png");
+    out = checkOutputFile(a.value("--out"), "--out");  // a link's target gets the figure
     if (a.has("--log") && a.has("--linear"))
       throw UsageError("sweep-plot: --log and --linear exclude each other");
     o.x_key = a.value("--x");
@@ -285,9 +289,12 @@ int sweepPlotCommand(const Args& raw) {
   } catch (const UsageError& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kUsage);
+  } catch (const std::runtime_error& e) {  // the output's folder: bad input
+    printError(e.what());
+    return run::toInt(run::ExitCode::kBadInput);
   }
   try {
-    writeSweepHeatmap(a.positional[0], a.value("--metric"), a.value("--out"), o);
+    writeSweepHeatmap(a.positional[0], a.value("--metric"), out, o);
     std::printf("sweep-plot: %s -> %s\n", a.value("--metric").c_str(), a.value("--out").c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include <lodepng.h>
 
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -21,10 +22,20 @@ void writePngRgb(const std::string& png_path, const unsigned char* rgb, int widt
     const int src_y = bottom_up ? height - 1 - y : y;
     std::memcpy(top_down.data() + row * y, rgb + row * src_y, row);
   }
-  const unsigned error = lodepng::encode(png_path, top_down, static_cast<unsigned>(width),
+  std::vector<unsigned char> png;
+  const unsigned error = lodepng::encode(png, top_down, static_cast<unsigned>(width),
                                          static_cast<unsigned>(height), LCT_RGB, 8);
   if (error != 0) {
-    throw RenderError(png_path + ": PNG write failed: " + lodepng_error_text(error));
+    throw RenderError(png_path + ": PNG encoding failed: " + lodepng_error_text(error));
+  }
+  // under a temporary name, renamed into place (docs/outputs.md's rule)
+  const std::string tmp = png_path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) throw RenderError(png_path + ": cannot open " + tmp + " for writing");
+  const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
+  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), png_path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw RenderError(png_path + ": PNG write failed");
   }
 }
 

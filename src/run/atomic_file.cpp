@@ -1,7 +1,10 @@
 #include "rcmsim/run/atomic_file.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace rcmsim::run {
@@ -11,9 +14,41 @@ std::runtime_error ioError(const std::string& path, const char* what) {
   return std::runtime_error(path + ": " + what + " (" + std::strerror(errno) + ")");
 }
 
+// what a path that is not a regular file is, in words
+const char* kindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a named pipe";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
 }  // namespace
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(path + ".tmp") {
+std::string resolveOutputFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::string p = path;
+  for (int depth = 0; depth < 40; ++depth) {
+    struct stat st;
+    if (lstat(p.c_str(), &st) != 0) return p;  // does not exist (yet): written atomically
+    if (S_ISREG(st.st_mode)) return p;
+    if (!S_ISLNK(st.st_mode)) {
+      throw OutputPathError(path + ": is " + kindOf(st.st_mode) + (p == path ? "" : " (" + p + ")") +
+                            "; rcmsim writes regular files only, each under a temporary name "
+                            "renamed into place");
+    }
+    // a link: its target, relative to the link's own folder
+    std::error_code ec;
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) throw OutputPathError(path + ": cannot read the symbolic link (" + ec.message() + ")");
+    p = (target.is_absolute() ? target : fs::path(p).parent_path() / target).lexically_normal().string();
+  }
+  throw OutputPathError(path + ": too many levels of symbolic links");
+}
+
+AtomicFile::AtomicFile(const std::string& path)
+    : path_(resolveOutputFile(path)), tmp_(path_ + ".tmp") {
   f_ = std::fopen(tmp_.c_str(), "wb");
   if (!f_) throw ioError(tmp_, "cannot open for writing");
   std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);

@@ -1,9 +1,14 @@
 // Harsh inputs and interrupts (issue 14): each is refused or ended cleanly, with its exit code.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "cli_test_util.hpp"
 
@@ -173,6 +178,80 @@ TEST(CliHardening, SweepMergeTakesShardFolders) {
   const CommandResult empty = rcmsim("sweep-merge --out '" + (tmp / "x.csv") + "' '" + tmp.path().string() + "'", tmp);
   EXPECT_EQ(empty.status, 2);
   EXPECT_NE(empty.err.find("a folder without sweep.csv"), std::string::npos) << empty.err;
+}
+
+// docs/outputs.md's one output rule, for every command that writes a FILE: a device, a pipe or
+// a folder is refused before any work (exit 1, naming the option) and left as it is; a
+// symbolic link is followed, its target written and the link kept
+TEST(CliHardening, EveryOutputFileFollowsTheOneOutputRule) {
+  namespace fs = std::filesystem;
+  ScratchDir tmp("hard_outputs");
+  const std::string scenario = "'" + kScenarios + "paper_replication.yaml'";
+  // a 2 x 1 sweep to merge and plot
+  ASSERT_EQ(rcmsim("sweep " + scenario + " --quiet --no-plots --param control.beta=-10,-5 "
+                   "--param control.v_tissue=0.003 --out '" + (tmp / "sw") + "'", tmp).status, 0);
+  struct Writer {
+    std::string name, command;  // the command, with OUT for the output path
+  };
+  const std::vector<Writer> writers = {
+      {"export-mjcf", "export-mjcf '" + kScenarios + "default.yaml' --out OUT"},
+      {"test --junit", "test " + scenario + " --out '" + (tmp / "t") + "' --junit OUT"},
+      {"sweep-merge", "sweep-merge --out OUT '" + (tmp / "sw/sweep.csv") + "'"},
+      {"sweep-plot", "sweep-plot '" + (tmp / "sw/sweep.csv") + "' --metric rcm_error_max_m --out OUT"},
+      {"render", "render '" + kScenarios + "default.yaml' --at 0 --out OUT"},
+  };
+  const auto with = [](std::string command, const std::string& out) {
+    command.replace(command.find("OUT"), 3, "'" + out + "'");
+    return command;
+  };
+  for (const Writer& w : writers) {
+    SCOPED_TRACE(w.name);
+    const std::string ext = w.name == "sweep-plot" || w.name == "render" ? ".png" : ".out";
+    // a named pipe and a folder: refused, left as they are
+    const std::string fifo = tmp / ("fifo" + ext);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const std::string folder = tmp / ("folder" + ext);
+    fs::create_directories(folder);
+    for (const std::string& out : {fifo, folder}) {
+      const CommandResult r = rcmsim(with(w.command, out), tmp);
+      EXPECT_EQ(r.status, 1) << r.err;
+      EXPECT_NE(r.err.find(w.name == "test --junit" ? "--junit: " : "--out: "), std::string::npos)
+          << r.err;
+      EXPECT_NE(r.err.find("rcmsim writes regular files only"), std::string::npos) << r.err;
+      EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    }
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    EXPECT_TRUE(fs::is_directory(folder));
+    fs::remove(fifo);
+    // a character device of our own (root only: mknod), never /dev/null itself
+    if (geteuid() == 0) {
+      const std::string dev = tmp / ("null" + ext);
+      ASSERT_EQ(mknod(dev.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
+      const CommandResult r = rcmsim(with(w.command, dev), tmp);
+      EXPECT_EQ(r.status, 1) << r.err;
+      EXPECT_NE(r.err.find("is a character device"), std::string::npos) << r.err;
+      EXPECT_TRUE(fs::is_character_file(dev));
+      fs::remove(dev);
+    }
+    // a symbolic link: its target is written, the link stays
+    const std::string target = tmp / ("target" + ext);
+    const std::string link = tmp / ("link" + ext);
+    fs::create_symlink(target, link);
+    const CommandResult r = rcmsim(with(w.command, link), tmp);
+    EXPECT_TRUE(r.status == 0 || r.status == 4) << r.err;
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_TRUE(fs::is_regular_file(target));
+    EXPECT_GT(fs::file_size(target), 0u);
+    EXPECT_FALSE(fs::exists(target + ".tmp"));
+    fs::remove(link);
+  }
+  // a --junit in a folder that does not exist fails before the suite runs
+  const CommandResult missing =
+      rcmsim("test " + scenario + " --out '" + (tmp / "t2") + "' --junit '" +
+                 (tmp / "no/such/junit.xml") + "'", tmp);
+  EXPECT_EQ(missing.status, 2) << missing.err;  // bad input, as a run's unusable --out DIR
+  EXPECT_NE(missing.err.find("does not exist"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(tmp / "t2"));
 }
 
 }  // namespace

@@ -16,6 +16,13 @@ scenario::Scenario loadScenarioArgs(const std::string& path, const std::vector<s
 /// writable folder. Creates nothing.
 void checkOutputFolderUsable(const std::string& dir);
 
+/// The output FILE of `option` (--out, --junit) under the one output rule
+/// (run::resolveOutputFile, docs/outputs.md), checked before any work starts: returns the path
+/// to write (a symbolic link's target); throws UsageError (exit 1) naming the option when the
+/// path is a folder, a device, a pipe or a socket, and std::runtime_error (exit 2) when its
+/// folder does not exist or is not writable.
+std::string checkOutputFile(const std::string& path, const std::string& option);
+
 /// The most pixels a video may hold, frames x width x height (x 2 side by side): 2e10, about
 /// five minutes of 1920x1080 at 30 fps, or 20 GB of raw frames through the encoder.
 constexpr double kMaxVideoPixels = 2e10;
