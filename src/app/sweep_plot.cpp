@@ -165,6 +165,7 @@ plot::HeatmapData sweepHeatmapData(const SweepTable& t, const std::string& metri
   d.x_label = x_key;
   d.y_label = y_key;
   d.values.assign(d.x.size() * d.y.size(), std::numeric_limits<double>::quiet_NaN());
+  d.failed.assign(d.values.size(), true);  // a cell no row fills stays "failed"
   std::vector<std::string> owner(d.values.size());
   for (const auto& r : t.rows) {
     const std::size_t k = ay.index.at(r[cy]) * d.x.size() + ax.index.at(r[cx]);
@@ -175,7 +176,8 @@ plot::HeatmapData sweepHeatmapData(const SweepTable& t, const std::string& metri
     }
     owner[k] = r[0];
     const std::string& status = r[cs];
-    if (status != "0" && status != "4") continue;  // bad input or aborted: grey
+    if (status != "0" && status != "4") continue;  // bad input or aborted: grey, "failed"
+    d.failed[k] = false;  // it ran: a missing value is "n/a" (no trocar, no insertion)
     if (r[cm].empty()) continue;
     if (insertion_stat && neverInserted(t, r)) continue;
     double v = 0.0;

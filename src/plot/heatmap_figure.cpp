@@ -65,14 +65,17 @@ void writeHeatmapFigure(const std::string& dir, const std::string& stem, const H
     }
     block = spaced;
   }
-  // the failed cells' positions, for their labels (gnuplot skips a NaN row in every plot)
-  std::vector<std::vector<double>> failed(2);
+  // the positions of the failed cells and of those without a value, for their labels (gnuplot
+  // skips a NaN row in every plot)
+  std::vector<std::vector<double>> failed(2), missing(2);
   for (std::size_t k = 0; k < d.values.size(); ++k) {
     if (!std::isnan(d.values[k])) continue;
-    failed[0].push_back(static_cast<double>(k % nx));
-    failed[1].push_back(static_cast<double>(k / nx));
+    auto& cells = d.failed.empty() || d.failed[k] ? failed : missing;
+    cells[0].push_back(static_cast<double>(k % nx));
+    cells[1].push_back(static_cast<double>(k / nx));
   }
   if (!failed[0].empty()) block += dataBlock("failed", failed);
+  if (!missing[0].empty()) block += dataBlock("missing", missing);
   std::ostringstream p;
   p << "  set title " << quoted(d.title) << " noenhanced\n"
     << "  set xlabel " << quoted(d.x_label) << " noenhanced\n  set ylabel " << quoted(d.y_label)
@@ -91,13 +94,21 @@ void writeHeatmapFigure(const std::string& dir, const std::string& stem, const H
   p << "  plot $grid using 1:2:3 with image pixels notitle";
   if (labels) {
     p << ", \\\n       $grid using 1:2:(sprintf(\"%.3g\", $3)) with labels boxed notitle";
-    if (finite < d.values.size()) p << ", \\\n       $failed using 1:2:(\"failed\") with labels boxed notitle";
+    if (!failed[0].empty()) p << ", \\\n       $failed using 1:2:(\"failed\") with labels boxed notitle";
+    if (!missing[0].empty()) p << ", \\\n       $missing using 1:2:(\"n/a\") with labels boxed notitle";
   }
   p << "\n  unset object 1\n";
   if (finite == 0) {
     p.str("");
-    p << "  set title " << quoted(d.title + " (every point failed)") << "\n"
-      << "  set xlabel " << quoted(d.x_label) << "\n  set ylabel " << quoted(d.y_label) << "\n"
+    // no cell to colour: say why, in the words of the cells
+    const std::string why = missing[0].empty() ? "every point failed"
+                            : failed[0].empty() ? "no point has a value of it"
+                                                : std::to_string(failed[0].size()) + " points failed, " +
+                                                      std::to_string(missing[0].size()) +
+                                                      " have no value of it";
+    p << "  set title " << quoted(d.title + " (" + why + ")") << " noenhanced\n"
+      << "  set xlabel " << quoted(d.x_label) << " noenhanced\n  set ylabel "
+      << quoted(d.y_label) << " noenhanced\n"
       << "  set xrange [-0.5:" << nx - 0.5 << "]\n  set yrange [-0.5:" << ny - 0.5 << "]\n"
       << "  set xtics " << tics(d.x, d.x_text) << "\n  set ytics " << tics(d.y, d.y_text) << "\n"
       << "  set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb \"#9a9a9a\" "

@@ -190,6 +190,39 @@ TEST_F(Figures, AMissingGnuplotIsNamedWithItsPackage) {
   setenv("PATH", saved.c_str(), 1);
 }
 
+TEST_F(Figures, AHeatmapSaysFailedOnlyOfPointsThatFailed) {
+  // a kinematic sweep plotted on a trocar column: the points ran, the metric has no value
+  HeatmapData d;
+  d.x = {1, 2};
+  d.y = {10};
+  d.values = {std::nan(""), std::nan("")};
+  d.failed = {false, false};
+  d.x_label = "control.lambda";
+  d.y_label = "control.beta";
+  d.title = "trocar_force_max_n [N]";
+  d.unit = "N";
+  writeHeatmapFigure(dir_.string(), "none", d);
+  std::string gp = readFile(dir_ / "none.gp");
+  EXPECT_NE(gp.find("(no point has a value of it)\" noenhanced"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("every point failed"), std::string::npos);
+  // one failed, one ran: both said
+  d.failed = {true, false};
+  writeHeatmapFigure(dir_.string(), "mixed", d);
+  gp = readFile(dir_ / "mixed.gp");
+  EXPECT_NE(gp.find("(1 points failed, 1 have no value of it)"), std::string::npos) << gp;
+  // with values: the cells are labelled each by what they are
+  d.values = {std::nan(""), 3.0};
+  d.x = {1, 2, 3};
+  d.values = {std::nan(""), std::nan(""), 3.0};
+  d.failed = {true, false, false};
+  writeHeatmapFigure(dir_.string(), "cells", d);
+  const std::string svg = readFile(dir_ / "cells.svg");
+  EXPECT_NE(svg.find("failed"), std::string::npos);
+  EXPECT_NE(svg.find("n/a"), std::string::npos);
+  // every label is drawn as written: no gnuplot subscripts from the underscores
+  EXPECT_NE(svg.find("trocar_force_max_n"), std::string::npos);
+}
+
 TEST_F(Figures, HeatmapDrawsEveryCellAndGreyFailedPoints) {
   HeatmapData d;
   d.x = {1, 2, 3};

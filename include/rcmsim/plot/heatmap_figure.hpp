@@ -18,6 +18,9 @@ struct HeatmapData {
   std::vector<double> x;            ///< axis 1 (columns, left to right), in x_label's unit
   std::vector<double> y;            ///< axis 2 (rows, bottom to top), in y_label's unit
   std::vector<double> values;       ///< y.size() * x.size() values, row-major; NaN = missing
+  /// per cell (empty, or values' size): the point failed. A NaN cell of a point that did not
+  /// fail has no value of the metric (a trocar force in kinematic mode): "n/a", not "failed"
+  std::vector<bool> failed;
   std::vector<std::string> x_text;  ///< optional tick texts for x (empty: x formatted %.4g)
   std::vector<std::string> y_text;  ///< optional tick texts for y (empty: y formatted %.4g)
   std::string x_label;              ///< e.g. "control.beta [1/s]"
