@@ -234,6 +234,8 @@ def _read_table(path):
 
 def _command(name, args):
     code, out, err = _rcmsim._command(name, args)
+    if code in (130, 143):  # Ctrl-C or SIGTERM: the command ended cleanly, then this
+        raise KeyboardInterrupt(err.strip())
     if code in (1, 2):
         message = err.strip().splitlines()[-1] if err.strip() else f"rcmsim {name} failed"
         raise ScenarioError(message.replace("rcmsim: error: ", ""))

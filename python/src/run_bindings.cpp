@@ -196,7 +196,11 @@ py::tuple runCommandLine(const std::string& command, const std::vector<std::stri
     dup2(out_fd, 1);
     dup2(err_fd, 2);
     {
-      SignalScope signals(false);
+      // the command installs its own SIGINT/SIGTERM handlers (a flag its runs poll); Python's
+      // come back afterwards
+      struct sigaction old_int {}, old_term {};
+      sigaction(SIGINT, nullptr, &old_int);
+      sigaction(SIGTERM, nullptr, &old_term);
       try {
         if (command == "sweep") code = app::sweepCommand(args);
         else if (command == "compare") code = app::compareCommand(args);
@@ -205,6 +209,8 @@ py::tuple runCommandLine(const std::string& command, const std::vector<std::stri
         std::fprintf(stderr, "rcmsim: error: %s\n", e.what());
         code = 3;
       }
+      sigaction(SIGINT, &old_int, nullptr);
+      sigaction(SIGTERM, &old_term, nullptr);
     }
     std::fflush(stdout);
     std::fflush(stderr);

@@ -183,6 +183,7 @@ void statusOf(MethodRun& r) {
 }  // namespace
 
 int compareCommand(const Args& raw) {
+  installInterruptHandlers();  // from the first instruction: start-up included
   ParsedArgs a;
   std::vector<std::string> methods;
   int jobs = 0;
@@ -253,7 +254,6 @@ int compareCommand(const Args& raw) {
   // the runs, on worker threads; each writes its own folder
   const double t_end = max_time ? std::min(*max_time, s0.duration) : s0.duration;
   const long long expected_steps = static_cast<long long>(t_end / s0.control.period) + 1;
-  installInterruptHandlers();
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int workers = std::min<int>(jobs > 0 ? jobs : hw, static_cast<int>(runs.size()));
   std::atomic<std::size_t> next{0};

@@ -15,6 +15,7 @@ extern "C" void onInterrupt(int signo) { g_signal.store(signo, std::memory_order
 }  // namespace
 
 void installInterruptHandlers() {
+  g_signal.store(0, std::memory_order_relaxed);  // a fresh request per command
   struct sigaction sa;
   std::memset(&sa, 0, sizeof sa);
   sa.sa_handler = onInterrupt;
@@ -29,5 +30,7 @@ const std::atomic<int>* interruptFlag() { return &g_signal; }
 int interruptSignal() { return g_signal.load(std::memory_order_relaxed); }
 
 int interruptExitCode() { return 128 + interruptSignal(); }
+
+bool interrupted() { return interruptSignal() != 0; }
 
 }  // namespace rcmsim::app

@@ -71,6 +71,13 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
   c.values.assign(suiteMetrics().size(), kNaN);
   c.baseline.assign(suiteMetrics().size(), kNaN);
   const auto start = std::chrono::steady_clock::now();
+  if (opt.stop != nullptr && opt.stop->load() != 0) {
+    c.name = fs::path(file).stem().string();
+    c.status = run::toInt(run::ExitCode::kAborted);
+    c.interrupted = true;
+    c.failures.push_back("not run: interrupted by signal " + std::to_string(opt.stop->load()));
+    return c;
+  }
   try {
     const scenario::Scenario s = scenario::loadScenario(file);
     c.name = s.name;
@@ -80,9 +87,12 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
     clearOwnedOutputs(dir);
     run::RunOptions ro;
     if (opt.timeseries) ro.out_dir = dir;
+    ro.stop = opt.stop;
     const run::RunMetrics m = runner.run(ro);
+    c.interrupted = !m.completed && m.abort_reason == "interrupted";
     const std::string json = run::metricsToJson(m);
-    run::writeFileAtomically(dir + "/metrics.json", json);
+    // an interrupted run is marked as such in its metrics.json, and is never a baseline
+    if (!c.interrupted || opt.keep_interrupted) run::writeFileAtomically(dir + "/metrics.json", json);
     // the values compared are the ones written (17 digits: the same bits read back)
     c.values = metricValues(run::FlatJson::parse(json, dir + "/metrics.json"));
     const run::RunOutcome o = run::outcomeOf(m);

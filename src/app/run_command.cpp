@@ -53,6 +53,7 @@ class LastSample : public run::StepObserver {
 }  // namespace
 
 int runCommand(const Args& raw) {
+  installInterruptHandlers();  // from the first instruction: start-up included
   ParsedArgs a;
   try {
     a = parseCommandArgs("run", raw);
@@ -87,10 +88,15 @@ int runCommand(const Args& raw) {
     return failBeforeRun(e);
   }
 
+  // a signal during the start-up (loading the arm, compiling the world): nothing was written
+  if (interrupted()) {
+    printError("interrupted by signal " + std::to_string(interruptSignal()) +
+               " before the run started: nothing written");
+    return interruptExitCode();
+  }
   // what the URDF lacked or the model replaced (missing meshes, stand-in masses): one line each
   for (const std::string& w : runner->robot().warnings) std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
   fo.progress = !a.has("--quiet") && isatty(STDERR_FILENO);
-  installInterruptHandlers();
   fo.stop = interruptFlag();
   run::RunMetrics m;
   try {

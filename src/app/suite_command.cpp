@@ -6,6 +6,7 @@
 
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/regression_suite.hpp"
 #include "rcmsim/run/atomic_file.hpp"
@@ -41,6 +42,7 @@ void printFailures(const std::vector<SuiteCase>& cases) {
 }  // namespace
 
 int testCommand(const Args& raw) {
+  installInterruptHandlers();  // from the first instruction: start-up included
   ParsedArgs a;
   SuiteOptions opt;
   std::string junit;
@@ -76,6 +78,7 @@ int testCommand(const Args& raw) {
     }
     collectScenarioFiles(opt.paths);  // bad paths fail before anything runs
     fs::create_directories(opt.out_dir);
+    opt.stop = interruptFlag();
     cases = runSuite(opt);
   } catch (const std::exception& e) {
     printError(e.what());
@@ -95,10 +98,17 @@ int testCommand(const Args& raw) {
       return run::toInt(run::ExitCode::kBadInput);
     }
   }
+  if (interrupted()) {
+    printError("test interrupted by signal " + std::to_string(interruptSignal()) +
+               ": the cases cut short or not run are marked in the table" +
+               (junit.empty() ? std::string() : " and in " + junit));
+    return interruptExitCode();
+  }
   return suiteStatus(cases);
 }
 
 int baselineCommand(const Args& raw) {
+  installInterruptHandlers();  // from the first instruction: start-up included
   ParsedArgs a;
   SuiteOptions opt;
   try {
@@ -120,6 +130,8 @@ int baselineCommand(const Args& raw) {
   try {
     collectScenarioFiles(opt.paths);
     fs::create_directories(opt.out_dir);
+    opt.stop = interruptFlag();
+    opt.keep_interrupted = false;  // an interrupted run is not a baseline
     cases = runSuite(opt);
   } catch (const std::exception& e) {
     printError(e.what());
@@ -129,6 +141,11 @@ int baselineCommand(const Args& raw) {
   printFailures(cases);
   std::printf("rcmsim baseline: %zu scenarios, metrics in %s/<name>/metrics.json\n", cases.size(),
               opt.out_dir.c_str());
+  if (interrupted()) {
+    printError("baseline interrupted by signal " + std::to_string(interruptSignal()) +
+               ": no metrics.json was written for the cases cut short or not run");
+    return interruptExitCode();
+  }
   return suiteStatus(cases);
 }
 

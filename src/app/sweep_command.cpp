@@ -49,6 +49,7 @@ void refuseAxesThatNeverLoad(const SweepGrid& grid, const std::string& scenario_
 }  // namespace
 
 int sweepCommand(const Args& raw) {
+  installInterruptHandlers();  // from the first instruction: start-up included
   ParsedArgs a;
   SweepOptions opt;
   std::vector<SweepAxis> axes;
@@ -91,7 +92,6 @@ int sweepCommand(const Args& raw) {
     refuseAxesThatNeverLoad(grid, opt.scenario_path, opt.fixed);
     checkOutputFolderUsable(opt.out_dir);
     std::filesystem::create_directories(opt.out_dir);
-    installInterruptHandlers();
     opt.stop = interruptFlag();
     const SweepSummary s = runSweep(grid, opt);
     if (s.interrupted) {

@@ -254,5 +254,50 @@ TEST(CliHardening, EveryOutputFileFollowsTheOneOutputRule) {
   EXPECT_FALSE(fs::exists(tmp / "t2"));
 }
 
+// `test` and `baseline` honour SIGINT and SIGTERM like `run`: the running case ends
+// "interrupted" with its outputs closed, the others are not run, the JUnit is written with both
+// marked, no *.tmp is left, and a baseline never keeps an interrupted case
+TEST(CliHardening, TestAndBaselineEndCleanlyOnASignal) {
+  namespace fs = std::filesystem;
+  ScratchDir tmp("hard_suite_signal");
+  fs::create_directories(tmp / "suite");
+  // a slow case (500 s of insertion), then a quick one that the signal keeps from running
+  writeText(tmp / "suite/a_slow.yaml",
+            "name: a_slow\nduration: 600\ncontrol:\n  v_tissue: 0.00002\npath:\n  points: "
+            "[[0, 0, 0], [0, 0, -0.01]]\n");
+  writeText(tmp / "suite/b_quick.yaml",
+            "name: b_quick\nmode: kinematic\nduration: 1\npath:\n  points: [[0, 0, 0], [0, 0, "
+            "-0.001]]\n");
+  const auto signalled = [&](const std::string& command, const std::string& wait_for,
+                             const char* signal) {
+    return runShell("{ '" + std::string(RCMSIM_BINARY) + "' " + command + " & pid=$!; i=0; "
+                    "while [ ! -s '" + wait_for + "' ] && [ $i -lt 300 ]; do sleep 0.1; "
+                    "i=$((i+1)); done; sleep 0.3; kill -" + signal + " $pid; wait $pid; }",
+                    tmp);
+  };
+  const CommandResult t = signalled("test '" + (tmp / "suite") + "' --jobs 1 --out '" +
+                                        (tmp / "t") + "' --junit '" + (tmp / "junit.xml") + "'",
+                                    tmp / "t/a_slow/timeseries.csv.tmp", "TERM");
+  EXPECT_EQ(t.status, 143) << t.err;
+  EXPECT_NE(t.err.find("test interrupted by signal 15"), std::string::npos) << t.err;
+  const std::string junit = readFile(tmp / "junit.xml");
+  EXPECT_NE(junit.find("interrupted"), std::string::npos) << junit;
+  EXPECT_NE(junit.find("not run: interrupted by signal 15"), std::string::npos) << junit;
+  const std::string m = readFile(tmp / "t/a_slow/metrics.json");
+  EXPECT_NE(m.find("\"abort_reason\": \"interrupted\""), std::string::npos) << m;
+  EXPECT_TRUE(fs::exists(tmp / "t/a_slow/timeseries.csv"));
+  EXPECT_FALSE(fs::exists(tmp / "t/a_slow/timeseries.csv.tmp"));
+  EXPECT_FALSE(fs::exists(tmp / "t/b_quick/metrics.json"));
+
+  // baseline: the slow case's run is cut, and nothing of it is kept as a baseline
+  const CommandResult b = signalled("baseline '" + (tmp / "suite") + "' --jobs 1 --out '" +
+                                        (tmp / "b") + "'",
+                                    tmp / "b/a_slow", "INT");
+  EXPECT_EQ(b.status, 130) << b.err;
+  EXPECT_NE(b.err.find("baseline interrupted by signal 2"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(tmp / "b/a_slow/metrics.json"));
+  EXPECT_FALSE(fs::exists(tmp / "b/b_quick/metrics.json"));
+}
+
 }  // namespace
 }  // namespace rcmsim::testing

@@ -1,6 +1,7 @@
 // `rcmsim test` and `rcmsim baseline`: a folder of scenarios as a regression suite.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct SuiteOptions {
   int jobs{0};                     ///< worker threads; 0: all cores
   std::string model_dir;           ///< empty: run::findModelDir()
   bool timeseries{true};           ///< also write each case's timeseries.csv
+  /// polled before each case and by each run: non-zero stops the suite (the running cases end
+  /// "interrupted", the others are not run); not owned, may be null
+  const std::atomic<int>* stop{nullptr};
+  bool keep_interrupted{true};  ///< write the metrics.json of an interrupted case (not a baseline)
 };
 
 /// The outcome of one scenario.
@@ -37,6 +42,7 @@ struct SuiteCase {
   std::vector<double> values;         ///< suiteMetrics() of this run (NaN: not measured)
   std::vector<double> baseline;       ///< the same from the baseline (NaN: none)
   double time_s{0.0};                 ///< s, wall-clock time of the case
+  bool interrupted{false};            ///< cut short or never run because of SuiteOptions::stop
   bool passed() const { return failures.empty(); }
 };
 
