@@ -98,10 +98,13 @@ const CommandSpec kCommands[] = {
      testCommand,
      {{}, {"--jobs", "--junit", "--baseline", "--tolerance", "--out", "--model-dir"}, {}, {"--model-dir"}}},
     {"baseline",
-     "  rcmsim baseline PATH... --out DIR [--jobs N]\n",
-     "      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline.\n",
+     "  rcmsim baseline PATH... --out DIR [--jobs N] [--allow-incomplete]\n",
+     "      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline,\n"
+     "      with DIR/<name>/baseline.json (the scenario's name, mode and file hash, which test\n"
+     "      checks). A case that never reached the insertion is not stored (its statistics are\n"
+     "      null) unless --allow-incomplete.\n",
      baselineCommand,
-     {{}, {"--jobs", "--out", "--model-dir"}, {}, {"--model-dir"}}},
+     {{"--allow-incomplete"}, {"--jobs", "--out", "--model-dir"}, {}, {"--model-dir"}}},
     {"info",
      "  rcmsim info [SCENARIO.yaml] [--param KEY=VALUE]... [--world] | info --settings\n",
      "      Prints the scenario's arm: the chain from base to tip link (joints, types, limits,\n"

@@ -4,14 +4,17 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "rcmsim/app/scenario_input.hpp"
+#include "rcmsim/io/input_file.hpp"
 #include "rcmsim/run/atomic_file.hpp"
 #include "rcmsim/run/exit_code.hpp"
 #include "rcmsim/run/metric_columns.hpp"
@@ -39,6 +42,53 @@ std::vector<double> metricValues(const run::FlatJson& j) {
   std::vector<double> v;
   for (const SuiteMetric& m : suiteMetrics()) v.push_back(j.number(m.key).value_or(kNaN));
   return v;
+}
+
+// the baseline's own record of what it was made from (baseline.json)
+std::string identityJson(const scenario::Scenario& s, const std::string& file) {
+  return "{\n  \"scenario\": \"" + s.name + "\",\n  \"mode\": \"" + scenario::toString(s.mode) +
+         "\",\n  \"scenario_file_fnv1a64\": \"" + scenarioFileHash(file) + "\"\n}\n";
+}
+
+// a baseline is a contract: made from this scenario, and with every compared metric that the
+// run measures; each breach is a failure line, and makes the case bad input (exit 2)
+void checkBaseline(SuiteCase& c, const scenario::Scenario& s, const std::string& dir,
+                   const run::FlatJson& base) {
+  const auto breach = [&](const std::string& why) {
+    c.failures.push_back("baseline " + dir + ": " + why);
+    c.status = run::toInt(run::ExitCode::kBadInput);
+  };
+  const std::string id_path = dir + "/baseline.json";
+  if (!fs::exists(id_path)) {
+    breach("no baseline.json (what it was made from): make it again with rcmsim baseline");
+  } else {
+    const run::FlatJson id = run::FlatJson::readFile(id_path);
+    const std::string name = id.text("scenario").value_or("?");
+    const std::string mode = id.text("mode").value_or("?");
+    const std::string hash = id.text("scenario_file_fnv1a64").value_or("?");
+    if (name != s.name) breach("made from scenario '" + name + "', not '" + s.name + "'");
+    if (mode != scenario::toString(s.mode)) {
+      breach("made in mode " + mode + ", the scenario is " + scenario::toString(s.mode));
+    }
+    // another version of the same file is what a regression test is for (a changed gain): it
+    // is named, not refused
+    if (hash != scenarioFileHash(c.file)) {
+      std::fprintf(stderr,
+                   "rcmsim: warning: %s: the baseline was made from another version of it (file "
+                   "hash %s, now %s)\n",
+                   c.file.c_str(), hash.c_str(), scenarioFileHash(c.file).c_str());
+    }
+  }
+  for (std::size_t i = 0; i < suiteMetrics().size(); ++i) {
+    const SuiteMetric& m = suiteMetrics()[i];
+    if (base.has(m.key) && !base.number(m.key) && !base.isNull(m.key)) {
+      breach(std::string(m.key) + " is '" + base.text(m.key).value_or("?") + "', not a number");
+    } else if (!std::isfinite(c.baseline[i]) && std::isfinite(c.values[i])) {
+      // missing or null where the run measures it: nothing to compare is not a pass
+      breach(std::string(m.key) + " is missing or null, but the run measures " + fmt(c.values[i]) +
+             " " + m.unit);
+    }
+  }
 }
 
 // compares one case with its baseline; appends the failures
@@ -78,8 +128,10 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
     c.failures.push_back("not run: interrupted by signal " + std::to_string(opt.stop->load()));
     return c;
   }
+  std::optional<scenario::Scenario> loaded;
   try {
     const scenario::Scenario s = scenario::loadScenario(file);
+    loaded = s;
     c.name = s.name;
     const std::string dir = opt.out_dir + "/" + s.name;
     run::Runner runner(s, model_dir);
@@ -91,8 +143,17 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
     const run::RunMetrics m = runner.run(ro);
     c.interrupted = !m.completed && m.abort_reason == "interrupted";
     const std::string json = run::metricsToJson(m);
-    // an interrupted run is marked as such in its metrics.json, and is never a baseline
-    if (!c.interrupted || opt.keep_interrupted) run::writeFileAtomically(dir + "/metrics.json", json);
+    // an interrupted run is marked as such in its metrics.json, and is never a baseline; nor is
+    // one that never reached the insertion (its statistics are all null), unless asked for
+    const bool incomplete = opt.baseline && !m.reached_insertion && !opt.allow_incomplete;
+    if ((!c.interrupted || opt.keep_interrupted) && !incomplete) {
+      run::writeFileAtomically(dir + "/metrics.json", json);
+      if (opt.baseline) run::writeFileAtomically(dir + "/baseline.json", identityJson(s, file));
+    }
+    if (incomplete && !c.interrupted) {
+      c.failures.push_back("not stored: the run never reached the insertion, so its statistics "
+                           "are null (--allow-incomplete stores it anyway)");
+    }
     // the values compared are the ones written (17 digits: the same bits read back)
     c.values = metricValues(run::FlatJson::parse(json, dir + "/metrics.json"));
     const run::RunOutcome o = run::outcomeOf(m);
@@ -113,10 +174,13 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
       c.failures.push_back("no baseline: " + base + " does not exist");
     } else {
       try {
-        c.baseline = metricValues(run::FlatJson::readFile(base));
+        const run::FlatJson j = run::FlatJson::readFile(base);
+        c.baseline = metricValues(j);
+        if (loaded) checkBaseline(c, *loaded, opt.baseline_dir + "/" + c.name, j);
         compare(c, opt.tolerance);
       } catch (const std::exception& e) {
         c.failures.emplace_back(e.what());
+        c.status = run::toInt(run::ExitCode::kBadInput);
       }
     }
   }
@@ -156,6 +220,18 @@ std::string xmlEscape(const std::string& s) {
 }
 
 }  // namespace
+
+std::string scenarioFileHash(const std::string& file) {
+  const std::string bytes = io::readInputFile(file);
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : bytes) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
 
 const std::vector<SuiteMetric>& suiteMetrics() {
   // from the shared metric table (run::metricColumns), as in sweep.csv and compare.csv

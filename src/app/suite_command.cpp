@@ -132,6 +132,8 @@ int baselineCommand(const Args& raw) {
     fs::create_directories(opt.out_dir);
     opt.stop = interruptFlag();
     opt.keep_interrupted = false;  // an interrupted run is not a baseline
+    opt.baseline = true;
+    opt.allow_incomplete = a.has("--allow-incomplete");
     cases = runSuite(opt);
   } catch (const std::exception& e) {
     printError(e.what());

@@ -103,6 +103,68 @@ TEST(CliSuite, AWorseGainFailsTheCaseNamingTheMetric) {
   EXPECT_NE(x.find("rcm_max: baseline"), std::string::npos) << x;
 }
 
+// a baseline is a contract: it holds what it compares, and says what it was made from
+TEST(CliSuite, ABaselineWithNothingToCompareOrOfAnotherScenarioIsBadInput) {
+  namespace fs = std::filesystem;
+  ScratchDir tmp("suite_contract");
+  fs::create_directories(tmp / "never");
+  // a run that never reaches the insertion: its statistics would all be null
+  writeText(tmp / "never/short.yaml",
+            "name: short\nmode: kinematic\nduration: 0.05\npath:\n  points: [[0, 0, 0], [0, 0, "
+            "-0.01]]\n");
+  const CommandResult b = rcmsim("baseline '" + (tmp / "never") + "' --out '" + (tmp / "b1") + "'", tmp);
+  EXPECT_EQ(b.status, 4) << b.out << b.err;
+  EXPECT_NE(b.out.find("not stored: the run never reached the insertion"), std::string::npos) << b.out;
+  EXPECT_FALSE(fs::exists(tmp / "b1/short/metrics.json"));
+  const CommandResult allowed = rcmsim("baseline '" + (tmp / "never") + "' --allow-incomplete --out '" +
+                                           (tmp / "b2") + "'", tmp);
+  EXPECT_EQ(allowed.status, 0) << allowed.out << allowed.err;  // it has no expect to miss
+  EXPECT_TRUE(fs::exists(tmp / "b2/short/metrics.json"));
+  EXPECT_TRUE(fs::exists(tmp / "b2/short/baseline.json"));
+
+  // a good baseline, then broken three ways: each is bad input (exit 2), naming the key
+  const std::string suite = copyScenario(tmp, "suite", "");
+  ASSERT_EQ(rcmsim("baseline '" + suite + "' --out '" + (tmp / "base") + "'", tmp).status, 0);
+  const std::string metrics = tmp / "base/paper_replication/metrics.json";
+  const std::string good = readFile(metrics);
+  const auto test = [&]() {
+    return rcmsim("test '" + suite + "' --baseline '" + (tmp / "base") + "' --out '" + (tmp / "out") + "'", tmp);
+  };
+  ASSERT_EQ(test().status, 0);
+  // insertion: null (what a never-inserting run writes)
+  std::string text = good;
+  const auto ins = text.find("\"insertion\": {");
+  const auto cmd = text.find("\"command\": {");
+  ASSERT_NE(ins, std::string::npos);
+  text.replace(ins, cmd - ins, "\"insertion\": null,\n  ");
+  writeText(metrics, text);
+  CommandResult t = test();
+  EXPECT_EQ(t.status, 2) << t.out << t.err;
+  EXPECT_NE(t.out.find("insertion.rcm_error_m.max is missing or null, but the run measures"),
+            std::string::npos) << t.out;
+  // a value that is not a number
+  text = good;
+  const auto max = text.find("\"max\": ", text.find("\"rcm_error_m\""));
+  text.replace(max, text.find_first_of(",}\n", max) - max, "\"max\": \"abc\"");
+  writeText(metrics, text);
+  t = test();
+  EXPECT_EQ(t.status, 2) << t.out << t.err;
+  EXPECT_NE(t.out.find("insertion.rcm_error_m.max is 'abc', not a number"), std::string::npos) << t.out;
+  // a baseline made from another scenario (its record says so)
+  writeText(metrics, good);
+  std::string id = readFile(tmp / "base/paper_replication/baseline.json");
+  id.replace(id.find("\"mode\": \"kinematic\""), 19, "\"mode\": \"dynamic\"");
+  writeText(tmp / "base/paper_replication/baseline.json", id);
+  t = test();
+  EXPECT_EQ(t.status, 2) << t.out << t.err;
+  EXPECT_NE(t.out.find("made in mode dynamic, the scenario is kinematic"), std::string::npos) << t.out;
+  // another version of the same file (a changed gain): named in a warning, still compared
+  fs::remove(tmp / "base/paper_replication/baseline.json");
+  t = test();
+  EXPECT_EQ(t.status, 2) << t.out << t.err;
+  EXPECT_NE(t.out.find("no baseline.json"), std::string::npos) << t.out;
+}
+
 TEST(CliSuite, BadPathsAndMissingBaselinesAreReported) {
   ScratchDir tmp("suite_bad");
   EXPECT_EQ(rcmsim("test '" + (tmp / "nothing_here") + "'", tmp).status, 2);

@@ -31,7 +31,16 @@ struct SuiteOptions {
   /// "interrupted", the others are not run); not owned, may be null
   const std::atomic<int>* stop{nullptr};
   bool keep_interrupted{true};  ///< write the metrics.json of an interrupted case (not a baseline)
+  /// baseline: store only cases that reached the insertion (else the case fails, naming
+  /// --allow-incomplete), each with its baseline.json (scenario name, mode, file hash)
+  bool baseline{false};
+  bool allow_incomplete{false};  ///< baseline --allow-incomplete: store such cases too
 };
+
+/// The FNV-1a 64-bit hash of a scenario file's bytes, as 16 hex digits: what baseline.json
+/// records and `test --baseline` compares (another version of the file is named in a warning;
+/// another scenario name or mode fails the case as bad input).
+std::string scenarioFileHash(const std::string& file);
 
 /// The outcome of one scenario.
 struct SuiteCase {

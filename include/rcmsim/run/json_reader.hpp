@@ -20,6 +20,11 @@ class FlatJson {
   bool has(const std::string& key) const { return values_.count(key) > 0; }
   /// The number at `key`; empty when missing, null or not a number.
   std::optional<double> number(const std::string& key) const;
+  /// True when the key exists with the value null.
+  bool isNull(const std::string& key) const {
+    const auto it = values_.find(key);
+    return it != values_.end() && it->second.is_null;
+  }
   /// The text of a string or boolean at `key`; empty when missing or null.
   std::optional<std::string> text(const std::string& key) const;
 
