@@ -1,6 +1,7 @@
 #include "rcmsim/app/sweep_runner.hpp"
 
 #include "rcmsim/app/csv_record.hpp"
+#include "rcmsim/app/regression_suite.hpp"
 #include "rcmsim/io/input_file.hpp"
 
 #include <unistd.h>
@@ -129,6 +130,50 @@ std::string commentLine(const SweepGrid& grid) {
   return "# rcmsim sweep grid_points=" + std::to_string(grid.size());
 }
 
+// what makes a sweep this sweep, as the comment lines after line 1 (docs/sweeps.md): the base
+// scenario's content, each axis with its values, the --set pairs. Resume and merge compare them.
+std::vector<std::string> identityLines(const SweepGrid& grid, const SweepOptions& opt) {
+  std::vector<std::string> lines;
+  lines.push_back("# scenario_fnv1a64: " + scenarioFileHash(opt.scenario_path));
+  for (const SweepAxis& a : grid.axes()) {
+    std::string values;
+    for (const std::string& v : a.values) values += (values.empty() ? "" : ",") + v;
+    lines.push_back("# axis " + a.key + ": " + values);
+  }
+  std::string set;
+  for (const std::string& kv : opt.fixed) set += (set.empty() ? "" : "; ") + kv;
+  lines.push_back("# set: " + (set.empty() ? std::string("(none)") : set));
+  return lines;
+}
+
+// line 1, the identity lines and the header: the first lines of sweep.csv and its partial file
+std::string csvHead(const SweepGrid& grid, const SweepOptions& opt) {
+  std::string head = commentLine(grid) + "\n";
+  for (const std::string& l : identityLines(grid, opt)) head += l + "\n";
+  return head + sweepCsvHeader(grid) + "\n";
+}
+
+// the lines of `text` before its first row: the comment lines and the header
+std::vector<std::string> headLines(std::istream& in) {
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    lines.push_back(line);
+    if (line.empty() || line[0] != '#') break;  // the header ends the head
+  }
+  return lines;
+}
+
+// the first line where two heads differ, in words ("its '# axis a: 1,2' is '# axis a: 1,3'")
+std::string headDifference(const std::vector<std::string>& theirs, const std::vector<std::string>& ours) {
+  for (std::size_t i = 0; i < std::max(theirs.size(), ours.size()); ++i) {
+    const std::string a = i < theirs.size() ? theirs[i] : "(nothing)";
+    const std::string b = i < ours.size() ? ours[i] : "(nothing)";
+    if (a != b) return "line " + std::to_string(i + 1) + " is '" + a + "', not '" + b + "'";
+  }
+  return "";
+}
+
 // the fields of one CSV row (empty when a quote is left open: a row cut mid-write)
 std::vector<std::string> splitCsvRow(const std::string& line) {
   std::vector<std::string> fields;
@@ -138,18 +183,22 @@ std::vector<std::string> splitCsvRow(const std::string& line) {
 
 // the rows of an interrupted sweep's sweep.partial.csv, by point; throws when the file is missing
 // or was written for another grid
-std::map<long long, std::string> readPartialRows(const std::string& path, const SweepGrid& grid) {
+std::map<long long, std::string> readPartialRows(const std::string& path, const SweepGrid& grid,
+                                                 const SweepOptions& opt) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw std::runtime_error(path + ": nothing to resume (no sweep.partial.csv: the sweep in this folder finished, or never started)");
   }
   std::istringstream in(io::readInputFile(path, io::kMaxSweepCsvBytes));
-  std::string comment, header, line;
-  std::getline(in, comment);
-  std::getline(in, header);
-  if (comment != commentLine(grid) || header != sweepCsvHeader(grid)) {
-    throw std::runtime_error(path + ": written by a sweep of another grid (its first lines differ); --resume needs the same --param axes");
+  const std::vector<std::string> theirs = headLines(in);
+  std::istringstream ours_text(csvHead(grid, opt));
+  const std::vector<std::string> ours = headLines(ours_text);
+  if (theirs != ours) {
+    throw std::runtime_error(path + ": written by another sweep (" + headDifference(theirs, ours) +
+                             "); --resume needs the same scenario file, --param axes and --set");
   }
+  const std::string header = ours.back();
+  std::string line;
   std::map<long long, std::string> rows;
   const std::size_t fields = splitCsvRow(header).size();
   while (std::getline(in, line)) {
@@ -184,10 +233,10 @@ SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
   const std::string partial_path = opt.out_dir + "/sweep.partial.csv";
   // --resume: the rows an interrupted sweep of the same grid finished are kept as they are
   std::map<long long, std::string> finished;
-  if (opt.resume) finished = readPartialRows(partial_path, grid);
+  if (opt.resume) finished = readPartialRows(partial_path, grid, opt);
   std::FILE* partial = std::fopen(partial_path.c_str(), "w");
   if (!partial) throw std::runtime_error(partial_path + ": cannot open for writing");
-  std::fprintf(partial, "%s\n%s\n", commentLine(grid).c_str(), sweepCsvHeader(grid).c_str());
+  std::fputs(csvHead(grid, opt).c_str(), partial);
 
   std::vector<std::string> rows(points.size());
   std::vector<std::string> failures(points.size());  // empty: the point passed
@@ -264,7 +313,7 @@ SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
     if (r.compare(pos, 2, "0,") != 0) ++failed;
   }
 
-  std::string out = commentLine(grid) + "\n" + sweepCsvHeader(grid) + "\n";
+  std::string out = csvHead(grid, opt);
   for (const auto& r : rows) out += r + "\n";
   run::writeFileAtomically(summary.csv_path, out);
   std::remove(partial_path.c_str());
@@ -282,7 +331,7 @@ SweepSummary runSweep(const SweepGrid& grid, const SweepOptions& opt) {
 
 void mergeSweepCsvs(const std::vector<std::string>& inputs, const std::string& output) {
   if (inputs.empty()) throw std::runtime_error("sweep-merge: no input CSV files");
-  std::string comment, header;
+  std::vector<std::string> first_head;
   std::map<long long, std::string> rows;
   for (const auto& given : inputs) {
     // a shard's output folder stands for its sweep.csv
@@ -295,18 +344,22 @@ void mergeSweepCsvs(const std::vector<std::string>& inputs, const std::string& o
       }
     }
     std::istringstream in(io::readInputFile(path, io::kMaxSweepCsvBytes));
-    std::string c, h, line;
-    if (!std::getline(in, c) || c.rfind("# rcmsim sweep grid_points=", 0) != 0) {
+    std::string line;
+    const std::vector<std::string> head = headLines(in);
+    if (head.empty() || head[0].rfind("# rcmsim sweep grid_points=", 0) != 0) {
       throw std::runtime_error(path + ": line 1: not an rcmsim sweep CSV (expected '# rcmsim sweep grid_points=N')");
     }
-    if (!std::getline(in, h)) throw std::runtime_error(path + ": line 2: missing header");
-    if (comment.empty()) {
-      comment = c;
-      header = h;
-    } else if (c != comment || h != header) {
-      throw std::runtime_error(path + ": grid or header differs from " + inputs.front());
+    if (head.size() < 2 || head.back().empty() || head.back()[0] == '#') {
+      throw std::runtime_error(path + ": missing header");
     }
-    int line_no = 2;
+    // shards of one sweep: the same scenario, axes, --set and columns
+    if (first_head.empty()) {
+      first_head = head;
+    } else if (head != first_head) {
+      throw std::runtime_error(path + ": not a shard of the sweep of " + inputs.front() + " (" +
+                               headDifference(head, first_head) + ")");
+    }
+    int line_no = static_cast<int>(head.size());
     while (std::getline(in, line)) {
       ++line_no;
       if (line.empty()) continue;
@@ -320,12 +373,13 @@ void mergeSweepCsvs(const std::vector<std::string>& inputs, const std::string& o
       }
     }
   }
-  const long long n = std::strtoll(comment.c_str() + std::string("# rcmsim sweep grid_points=").size(), nullptr, 10);
+  const long long n = std::strtoll(first_head[0].c_str() + std::string("# rcmsim sweep grid_points=").size(), nullptr, 10);
   for (long long i = 0; i < n; ++i) {
     if (!rows.count(i)) throw std::runtime_error("sweep-merge: point " + std::to_string(i) + " of " + std::to_string(n) + " is missing (a shard not given or not finished?)");
   }
   if (static_cast<long long>(rows.size()) != n) throw std::runtime_error("sweep-merge: points outside the grid");
-  std::string out = comment + "\n" + header + "\n";
+  std::string out;
+  for (const std::string& l : first_head) out += l + "\n";
   for (const auto& [p, r] : rows) out += r + "\n";
   run::writeFileAtomically(output, out);
 }

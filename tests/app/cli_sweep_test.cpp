@@ -43,7 +43,8 @@ TEST(CliSweep, JobsAndShardsGiveTheSameFile) {
   ASSERT_EQ(m.status, 0) << m.err;
 
   const std::string j1 = readFile(tmp / "j1/sweep.csv");
-  EXPECT_EQ(lineCount(j1), 2 + 6);  // comment, header, 6 points
+  // line 1, the identity (scenario hash, 2 axes, --set), the header, 6 points
+  EXPECT_EQ(lineCount(j1), 1 + 4 + 1 + 6);
   EXPECT_TRUE(j1 == readFile(tmp / "j2/sweep.csv")) << "--jobs 1 and --jobs 2 differ";
   EXPECT_TRUE(j1 == readFile(tmp / "merged.csv")) << "merged shards differ from the single sweep";
   EXPECT_NE(j1.find(",3,0.002,2,"), std::string::npos) << "the invalid point is recorded with status 2\n" << j1;
@@ -96,7 +97,9 @@ TEST(CliSweep, ARunThatNeverInsertsHasEmptyCellsNotFalseZeros) {
                                  "--out '" + (tmp / "out") + "'", tmp);
   ASSERT_EQ(r.status, 4) << r.err;
   const std::string csv = readFile(tmp / "out/sweep.csv");
-  const std::string header = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
+  // the header: the first line after the comment lines
+  const std::size_t at = csv.find("\npoint,") + 1;
+  const std::string header = csv.substr(at, csv.find('\n', at) - at);
   std::vector<std::string> names, cells;
   std::stringstream h(header);
   for (std::string f; std::getline(h, f, ',');) names.push_back(f);
@@ -116,6 +119,66 @@ TEST(CliSweep, ARunThatNeverInsertsHasEmptyCellsNotFalseZeros) {
   EXPECT_EQ(cell("rcm_error_max_m"), "");
   EXPECT_EQ(cell("path_progress"), "0");
   EXPECT_EQ(cell("sim_time_s"), "1");
+}
+
+// a sweep's identity (docs/sweeps.md): the scenario's content, the axes with their values and
+// the --set pairs are in sweep.csv's head; --resume and sweep-merge refuse another sweep's rows,
+// naming what differs
+TEST(CliSweep, ResumeAndMergeRefuseTheRowsOfAnotherSweepNamingWhatDiffers) {
+  namespace fs = std::filesystem;
+  ScratchDir tmp("sweep_identity");
+  const std::string scenario = kScenarios + "paper_replication.yaml";
+  const std::string sweep = "sweep '" + scenario + "' --quiet --no-plots ";
+  ASSERT_EQ(rcmsim(sweep + "--param control.beta=-10,-5 --set output.log_every=2 --out '" + (tmp / "a") + "'", tmp).status, 0);
+  const std::string done = readFile(tmp / "a/sweep.csv");
+  EXPECT_NE(done.find("\n# axis control.beta: -10,-5\n# set: output.log_every=2\npoint,"), std::string::npos) << done;
+  EXPECT_NE(done.find("\n# scenario_fnv1a64: "), std::string::npos) << done;
+  // an interrupted sweep's partial file holds the same head: resume it under other settings
+  const auto partial = [&] { fs::copy_file(tmp / "a/sweep.csv", tmp / "a/sweep.partial.csv",
+                                           fs::copy_options::overwrite_existing); };
+  struct Case {
+    std::string args, differs;
+  };
+  std::string other = readFile(scenario);
+  other.replace(other.find("lambda: 10"), 10, "lambda: 9");
+  const std::string other_file = tmp / "other.yaml";
+  std::ofstream(other_file) << other;
+  // (the other file's csv path is relative: point it at the shipped one)
+  std::string text = readFile(other_file);
+  const std::string key = "file: paper_replication_path.csv";
+  if (text.find(key) != std::string::npos) {
+    text.replace(text.find(key), key.size(), "file: " + kScenarios + "paper_replication_path.csv");
+    std::ofstream(other_file) << text;
+  }
+  const std::vector<Case> cases = {
+      {sweep + "--param control.beta=-10,-6 --set output.log_every=2", "'# axis control.beta: -10,-5', not '# axis control.beta: -10,-6'"},
+      {sweep + "--param control.beta=-10,-5 --set output.log_every=3", "'# set: output.log_every=2', not '# set: output.log_every=3'"},
+      {"sweep '" + other_file + "' --quiet --no-plots --param control.beta=-10,-5 --set output.log_every=2", "# scenario_fnv1a64: "},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    partial();
+    const CommandResult r = rcmsim(c.args + " --resume '" + (tmp / "a") + "'", tmp);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("written by another sweep"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.differs), std::string::npos) << r.err;
+  }
+  // the same sweep resumes: nothing left to run, the same bytes
+  partial();
+  const CommandResult same = rcmsim(sweep + "--param control.beta=-10,-5 --set output.log_every=2 --resume '" + (tmp / "a") + "'", tmp);
+  EXPECT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(readFile(tmp / "a/sweep.csv"), done);
+
+  // shards of two sweeps, one kinematic and one dynamic: not merged
+  ASSERT_EQ(rcmsim(sweep + "--param control.beta=-10,-5 --set output.log_every=2 --shard 1/2 --out '" + (tmp / "s1") + "'", tmp).status, 0);
+  ASSERT_EQ(rcmsim(sweep + "--param control.beta=-10,-5 --set output.log_every=2 --set mode=dynamic "
+                   "--set physics.timestep=0.001 --shard 2/2 --out '" + (tmp / "s2") + "'", tmp).status,
+            4);  // the kinematic scenario's bands do not fit a dynamic run: status 4, rows written
+  const CommandResult m = rcmsim("sweep-merge --out '" + (tmp / "m.csv") + "' '" + (tmp / "s1") + "' '" + (tmp / "s2") + "'", tmp);
+  EXPECT_EQ(m.status, 2) << m.err;
+  EXPECT_NE(m.err.find("not a shard of the sweep of"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("# set: output.log_every=2; mode=dynamic; physics.timestep=0.001"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(tmp / "m.csv"));
 }
 
 TEST(CliSweep, MergeRejectsIncompleteShards) {

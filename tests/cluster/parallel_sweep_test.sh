@@ -11,4 +11,4 @@ RCMSIM="$BINARY" "$TOOLS_DIR/cluster/parallel_sweep.sh" 3 "$SCRATCH/parallel" "$
 cmp "$SCRATCH/reference/sweep.csv" "$SCRATCH/parallel/sweep.csv"
 rows=$(grep -c . "$SCRATCH/parallel/sweep.csv")
 echo "parallel: 3 shards merged into $rows lines, identical to the single sweep"
-[ "$rows" -eq 14 ]  # the comment line, the header, 12 points
+[ "$rows" -eq 18 ]  # line 1, 4 identity lines (scenario, 2 axes, --set), the header, 12 points
