@@ -5,6 +5,11 @@ foreach(t cli_bad_input cli_run cli_sweep cli_command_limits cli_suite cli_distu
   target_compile_definitions(${t}_test PRIVATE RCMSIM_BINARY="$<TARGET_FILE:rcmsim>")
   add_dependencies(${t}_test rcmsim)
 endforeach()
+# whole runs of every shipped scenario through baseline and test (label scenario: not in the
+# sanitizer tree, which the unit and command-line tests cover)
+rcmsim_test(cli_suite_shipped_test cli_suite_shipped_test.cpp LIBS rcmsim::app LABELS scenario)
+target_compile_definitions(cli_suite_shipped_test PRIVATE RCMSIM_BINARY="$<TARGET_FILE:rcmsim>")
+add_dependencies(cli_suite_shipped_test rcmsim)
 # report.html through headless Chromium (skipped where /usr/bin/chromium is missing)
 find_path(RCMSIM_TEST_LODEPNG_INCLUDE_APP lodepng.h REQUIRED)
 find_library(RCMSIM_TEST_LODEPNG_LIB_APP lodepng REQUIRED)
@@ -30,4 +35,5 @@ foreach(sc IN LISTS _scenarios)
 endforeach()
 
 # implicitfast against MuJoCo's implicit integrator on every shipped dynamic scenario (~8 s)
-rcmsim_test(scenario_integrators_test scenario_integrators_test.cpp LIBS rcmsim::run)
+rcmsim_test(scenario_integrators_test scenario_integrators_test.cpp LIBS rcmsim::run
+            LABELS scenario)

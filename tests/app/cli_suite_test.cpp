@@ -60,25 +60,6 @@ TEST(CliSuite, BaselineThenTestPassesAtZeroToleranceAndWritesJUnit) {
   EXPECT_TRUE(std::filesystem::exists(tmp / "out/paper_replication/timeseries.csv"));
 }
 
-TEST(CliSuite, ShippedScenariosPassAgainstTheirOwnBaseline) {
-  ScratchDir tmp("suite_shipped");
-  const CommandResult b =
-      rcmsim("baseline '" + kScenarios + "' --jobs 2 --out '" + (tmp / "base") + "'", tmp);
-  ASSERT_EQ(b.status, 0) << b.out << b.err;
-  const CommandResult t = rcmsim("test '" + kScenarios + "' --jobs 2 --tolerance 0 --baseline '" +
-                                     (tmp / "base") + "' --junit '" + (tmp / "r.xml") +
-                                     "' --out '" + (tmp / "out") + "'",
-                                 tmp);
-  ASSERT_EQ(t.status, 0) << t.out << t.err;
-  const std::string x = readFile(tmp / "r.xml");
-  const int cases = countOf(x, "<testcase ");
-  EXPECT_GE(cases, 9);
-  EXPECT_NE(x.find("tests=\"" + std::to_string(cases) + "\" failures=\"0\""), std::string::npos);
-  EXPECT_NE(t.out.find(std::to_string(cases) + " cases, " + std::to_string(cases) + " passed"),
-            std::string::npos)
-      << t.out;
-}
-
 TEST(CliSuite, AWorseGainFailsTheCaseNamingTheMetric) {
   ScratchDir tmp("suite_fail");
   const std::string good = copyScenario(tmp, "good", "");
