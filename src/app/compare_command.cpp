@@ -246,6 +246,16 @@ int compareCommand(const Args& raw) {
       throw std::runtime_error(out_dir + ": cannot prepare the output folder (" + e.what() + ")");
     }
     for (const auto& r : runs) RunFolder((fs::path(out_dir) / r.method).string()).prepare();
+    // an earlier comparison's folders of the methods not run now would read as this one's:
+    // their rcmsim files are removed (the folder too, once empty; a user's file stays)
+    for (const std::string& m : knownMethods()) {
+      if (std::find(methods.begin(), methods.end(), m) != methods.end()) continue;
+      const fs::path old = fs::path(out_dir) / m;
+      if (!fs::is_directory(old)) continue;
+      clearOwnedOutputs(old.string());
+      std::error_code ec;
+      if (fs::is_empty(old, ec)) fs::remove(old, ec);
+    }
   } catch (const std::exception& e) {
     printError(e.what());
     return run::toInt(run::ExitCode::kBadInput);

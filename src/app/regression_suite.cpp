@@ -255,10 +255,10 @@ std::vector<std::string> collectScenarioFiles(const std::vector<std::string>& pa
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> here;
       for (const auto& e : fs::directory_iterator(p)) {
-        if (e.is_regular_file() && e.path().extension() == ".yaml")
+        if (e.is_regular_file() && (e.path().extension() == ".yaml" || e.path().extension() == ".yml"))
           here.push_back(e.path().string());
       }
-      if (here.empty()) throw std::invalid_argument(p + ": no scenario (*.yaml) in this folder");
+      if (here.empty()) throw std::invalid_argument(p + ": no scenario (*.yaml, *.yml) in this folder");
       std::sort(here.begin(), here.end());
       files.insert(files.end(), here.begin(), here.end());
     } else if (fs::is_regular_file(p, ec)) {

@@ -73,7 +73,8 @@ std::string describeRobot(const scenario::Scenario& s, const run::RobotSetup& r)
   double mass = d.base.inertial.mass;
   for (const auto& b : d.bodies) mass += b.inertial.mass;
   os << "mass: " << fmt(mass) << " kg in the URDF; servo bandwidth " << fmt(r.mjcf.servo_bandwidth) << " rad/s\n";
-  for (const std::string& w : r.warnings) os << "warning: " << w << "\n";
+  // each warning names its file and says "warning:" itself ("<urdf>: warning: ...")
+  for (const std::string& w : r.warnings) os << w << "\n";
   return os.str();
 }
 

@@ -625,8 +625,14 @@ const std::vector<Setting<RobotConfig>>& robotSettings() {
     if (!list.IsSequence()) ctx.fail(k, "expected a list of folders", n);
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string d = readString(ctx, list[i], indexKey(k, i));
+      const std::string resolved = relativeToScenario(ctx, d);
+      // a folder that is not there is a typo, not a place to look
+      std::error_code ec;
+      if (!std::filesystem::is_directory(resolved, ec)) {
+        ctx.fail(indexKey(k, i), "'" + d + "' (" + resolved + ") is not a folder", list[i]);
+      }
       r.package_path.push_back(d);
-      r.package_path_resolved.push_back(relativeToScenario(ctx, d));
+      r.package_path_resolved.push_back(resolved);
     }
   };
   package_path.text = [](const C& r) {

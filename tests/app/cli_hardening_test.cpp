@@ -299,5 +299,46 @@ TEST(CliHardening, TestAndBaselineEndCleanlyOnASignal) {
   EXPECT_FALSE(fs::exists(tmp / "b/b_quick/metrics.json"));
 }
 
+// what a new user's hour found, each small: the suite takes *.yml, compare does not leave an
+// earlier run's method folders, a robot.package_path that is not there is refused, and info
+// says "warning:" once
+TEST(CliHardening, SmallThingsANewUserFound) {
+  namespace fs = std::filesystem;
+  ScratchDir tmp("hard_small");
+  fs::create_directories(tmp / "suite");
+  writeText(tmp / "suite/short.yml",
+            "name: short\nmode: kinematic\nduration: 0.2\npath:\n  points: [[0, 0, 0], [0, 0, -0.001]]\n");
+  const CommandResult t = rcmsim("test '" + (tmp / "suite") + "' --out '" + (tmp / "t") + "'", tmp);
+  EXPECT_NE(t.out.find("1 cases"), std::string::npos) << t.out << t.err;
+  EXPECT_TRUE(fs::exists(tmp / "t/short/metrics.json"));
+
+  const std::string scenario = "'" + kScenarios + "paper_replication.yaml'";
+  ASSERT_NE(rcmsim("compare " + scenario + " --quiet --no-plots --out '" + (tmp / "c") + "'", tmp).status, 1);
+  ASSERT_TRUE(fs::exists(tmp / "c/weighted/metrics.json"));
+  writeText(tmp / "c/weighted/notes.txt", "mine");
+  ASSERT_NE(rcmsim("compare " + scenario + " --quiet --no-plots --methods task_priority --out '" +
+                   (tmp / "c") + "'", tmp).status, 1);
+  EXPECT_FALSE(fs::exists(tmp / "c/augmented_jacobian"));
+  EXPECT_FALSE(fs::exists(tmp / "c/weighted/metrics.json"));
+  EXPECT_TRUE(fs::exists(tmp / "c/weighted/notes.txt"));  // the user's file stays
+  EXPECT_TRUE(fs::exists(tmp / "c/task_priority/metrics.json"));
+
+  const CommandResult p = rcmsim("validate " + scenario + " --param 'robot.package_path=[no_such_dir]'", tmp);
+  EXPECT_EQ(p.status, 2) << p.err;
+  EXPECT_NE(p.err.find("robot.package_path[0]: 'no_such_dir' ("), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find(") is not a folder"), std::string::npos) << p.err;
+
+  // a URDF with a warning (a mesh that is not there): info says "warning:" once, after the file
+  std::string urdf = readFile(std::string(RCMSIM_MODEL_DIR) + "/arm.urdf");
+  const auto link = urdf.find('>', urdf.find("<link name=")) + 1;
+  urdf.insert(link, "<visual><geometry><mesh filename=\"missing_mesh.stl\"/></geometry></visual>");
+  writeText(tmp / "arm.urdf", urdf);
+  writeText(tmp / "arm.yaml", "name: arm\nrobot:\n  urdf: arm.urdf\npath:\n  points: [[0, 0, 0], [0, 0, -0.01]]\n");
+  const CommandResult i = rcmsim("info '" + (tmp / "arm.yaml") + "'", tmp);
+  const std::string said = i.out + i.err;
+  EXPECT_NE(said.find("\n" + (tmp / "arm.urdf") + ": warning: mesh 'missing_mesh.stl'"), std::string::npos) << said;
+  EXPECT_EQ(said.find("warning: " + (tmp / "arm.urdf") + ": warning:"), std::string::npos) << said;
+}
+
 }  // namespace
 }  // namespace rcmsim::testing
