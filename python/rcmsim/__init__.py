@@ -129,7 +129,7 @@ def _in_main_thread():
 
 
 def run(scenario, out=None, video=False, plots=False, max_time=None, controller=None,
-        progress=False, raise_on_abort=False):
+        progress=False, raise_on_abort=False, max_csv_bytes=2e9):
     """Runs `scenario` (a Scenario, or a path) to its end and returns a Result.
 
     out: a run folder to write as `rcmsim run --out` does (None: nothing is written); video and
@@ -137,14 +137,16 @@ def run(scenario, out=None, video=False, plots=False, max_time=None, controller=
     per joint), called every control period instead of the scenario's control.method; its
     commands pass the same command limits, watchdog and metrics. Ctrl-C ends the run cleanly and
     raises KeyboardInterrupt, the partial result in its `result` attribute. raise_on_abort:
-    raise RunAborted (with the result) when the run did not complete.
+    raise RunAborted (with the result) when the run did not complete. max_csv_bytes: the
+    budget of out's timeseries.csv (as rcmsim run --max-csv-bytes; refused before the run).
     """
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     if max_time is not None:
         max_time = float(max_time)
     raw = _rcmsim._run(scenario, "" if out is None else _os.fspath(out), bool(video), bool(plots),
-                       max_time, controller, model_dir(), _in_main_thread(), bool(progress))
+                       max_time, controller, model_dir(), _in_main_thread(), bool(progress),
+                       float(max_csv_bytes))
     result = Result(raw, None if out is None else _os.fspath(out))
     if result.interrupted:
         exc = KeyboardInterrupt()

@@ -120,7 +120,8 @@ class PythonController final : public run::CommandSource {
 
 py::dict runScenario(const scenario::Scenario& s, const std::string& out, bool video, bool plots,
                      std::optional<double> max_time, const py::object& controller,
-                     const std::string& model_dir, bool handle_signals, bool progress) {
+                     const std::string& model_dir, bool handle_signals, bool progress,
+                     double max_csv_bytes) {
   if (video && out.empty()) throw py::value_error("video=True needs out=DIR, where video.mp4 goes");
   if (plots && out.empty()) throw py::value_error("plots=True needs out=DIR, where the figures go");
   if (max_time && !(*max_time > 0.0)) {
@@ -154,6 +155,7 @@ py::dict runScenario(const scenario::Scenario& s, const std::string& out, bool v
       fo.video = video;
       fo.plots = plots;
       fo.max_time = max_time;
+      fo.max_csv_bytes = max_csv_bytes;
       fo.progress = progress;
       fo.stop = &g_signal;
       fo.rows = &rows;
@@ -239,7 +241,7 @@ py::tuple runCommandLine(const std::string& command, const std::vector<std::stri
 void bindRuns(py::module_& m) {
   m.def("_run", &runScenario, py::arg("scenario"), py::arg("out"), py::arg("video"),
         py::arg("plots"), py::arg("max_time"), py::arg("controller"), py::arg("model_dir"),
-        py::arg("handle_signals"), py::arg("progress"));
+        py::arg("handle_signals"), py::arg("progress"), py::arg("max_csv_bytes"));
   m.def("_command", &runCommandLine, py::arg("command"), py::arg("args"));
 }
 

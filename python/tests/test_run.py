@@ -75,7 +75,8 @@ def test_ctrl_c_ends_the_run_cleanly_and_raises_keyboard_interrupt(tmp_path):
     script = (
         "import rcmsim, sys\n"
         "s = rcmsim.load_scenario(sys.argv[1], {'duration': 50000, 'path.points': "
-        "[[0,0,0],[0,0,-0.01],[0.001,0,-0.01]], 'control.v_tissue': 1e-7})\n"
+        "[[0,0,0],[0,0,-0.01],[0.001,0,-0.01]], 'control.v_tissue': 1e-7,"
+        " 'output.log_every': 1000})\n"
         "print('started', flush=True)\n"
         "try:\n"
         "    rcmsim.run(s, out=sys.argv[2])\n"

@@ -32,15 +32,18 @@ struct CommandSpec {
 const CommandSpec kCommands[] = {
     {"run",
      "  rcmsim run SCENARIO.yaml [--out DIR] [--quiet] [--video|--no-video] [--no-plots]\n"
-     "                           [--param KEY=VALUE]... [--max-time SECONDS] [--max-steps N]\n",
+     "                           [--param KEY=VALUE]... [--max-time SECONDS] [--max-steps N]\n"
+     "                           [--max-csv-bytes N]\n",
      "      Runs a scenario. Writes DIR/metrics.json, DIR/timeseries.csv, DIR/errors.png,\n"
      "      DIR/path.png and, with --video (or output.video: true; --no-video overrides it),\n"
      "      DIR/video.mp4.\n"
      "      DIR defaults to runs/<scenario name>/. --max-time stops the run early (s). A run of\n"
-     "      more than 10^8 control steps is refused unless --max-steps N allows it. Ctrl-C (SIGINT)\n"
-     "      or SIGTERM ends the run at the next step with every output closed (exit 130 / 143).\n",
+     "      more than 10^8 control steps is refused unless --max-steps N allows it, and one whose\n"
+     "      timeseries.csv would exceed about 2 GB unless --max-csv-bytes N allows it. Ctrl-C\n"
+     "      (SIGINT) or SIGTERM ends the run at the next step with every output closed (exit 130 /\n"
+     "      143).\n",
      runCommand,
-     {{"--quiet", "--video", "--no-plots", "--no-video"}, {"--out", "--max-time", "--max-steps", "--model-dir"}, {"--param"}, {"--model-dir"}}},
+     {{"--quiet", "--video", "--no-plots", "--no-video"}, {"--out", "--max-time", "--max-steps", "--max-csv-bytes", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"validate",
      "  rcmsim validate SCENARIO.yaml [--param KEY=VALUE]... [--max-steps N]\n",
      "      Checks a scenario (keys, types, ranges, path, joint limits, reach) without running it.\n",

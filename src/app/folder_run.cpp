@@ -40,6 +40,7 @@ double endTime(const scenario::Scenario& s, const FolderRunOptions& o) {
 void checkFolderRun(run::Runner& runner, const FolderRunOptions& o) {
   const scenario::Scenario& s = runner.scenario();
   run::checkStepBudget(s, o.max_time, o.max_steps);
+  checkCsvBudget(s, endTime(s, o), runner.robot().arm.dof, o.max_csv_bytes);
   checkOutputFolderUsable(o.out_dir);
   if (o.plots) plot::findGnuplot();
   if (o.video) {

@@ -79,6 +79,10 @@ int runCommand(const Args& raw) {
     if (!a.value("--max-steps").empty()) {
       fo.max_steps = parsePositiveInt(a.value("--max-steps"), "--max-steps");
     }
+    if (!a.value("--max-csv-bytes").empty()) {
+      fo.max_csv_bytes =
+          static_cast<double>(parsePositiveInt(a.value("--max-csv-bytes"), "--max-csv-bytes"));
+    }
     run::checkStepBudget(s, fo.max_time, fo.max_steps);
     fo.out_dir = a.value("--out", "runs/" + s.name);
     checkOutputFolderUsable(fo.out_dir);

@@ -71,6 +71,23 @@ std::string checkOutputFile(const std::string& path, const std::string& option) 
   return target;
 }
 
+void checkCsvBudget(const scenario::Scenario& s, double t_end, int dof, double max_bytes) {
+  const double steps = std::floor(t_end / s.control.period + 1e-9) + 1.0;
+  const double rows = std::ceil(steps / s.output.log_every);
+  const double columns = 22.0 + 2.0 * dof;  // TimeseriesWriter::columnCount
+  const double bytes = rows * columns * 15.0;
+  if (bytes > max_bytes) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "a timeseries.csv of about %.3g GB (%.4g rows of %.0f columns, %.3g s at one "
+                  "row per %d control steps of %g s) is over the budget of %.3g GB: raise "
+                  "output.log_every, shorten the run, or allow it with --max-csv-bytes",
+                  bytes / 1e9, rows, columns, t_end, s.output.log_every, s.control.period,
+                  max_bytes / 1e9);
+    throw scenario::ScenarioError(s.source, "output.log_every", buf);
+  }
+}
+
 void checkVideoBudget(const scenario::Scenario& s, double t_end) {
   const double frames = std::floor(t_end * s.output.fps) + 1.0;
   const double pixels = frames * s.output.width * s.output.height * (s.output.side_by_side ? 2.0 : 1.0);

@@ -65,6 +65,27 @@ TEST(CliHardening, AStepBudgetRefusesARunThatWouldNotEnd) {
   EXPECT_EQ(enough.status, 4) << enough.err;  // ran, stopped by --max-time before the path's end
 }
 
+TEST(CliHardening, ACsvOverItsBudgetIsRefusedBeforeTheRun) {
+  ScratchDir tmp("hard_csv");
+  // a kinematic run at a 1e-5 s period for 60 s: 6e6 rows of 36 fields, 15 bytes each
+  const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --param mode=kinematic "
+                                 "--param control.period=1e-5 --param control.lambda=1000 "
+                                 "--param duration=60 --out '" + (tmp / "o") + "'", tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("output.log_every: a timeseries.csv of about 3.24 GB (6e+06 rows of 36 "
+                       "columns"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("over the budget of 2 GB"), std::string::npos) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1);
+  EXPECT_FALSE(std::filesystem::exists(tmp / "o"));
+  // the budget is the user's: a small one refuses the default run, whose CSV is about 15 MB
+  const CommandResult small = rcmsim("run '" + kScenarios + "default.yaml' --max-csv-bytes 1000000 "
+                                     "--out '" + (tmp / "s") + "'", tmp);
+  EXPECT_EQ(small.status, 2) << small.err;
+  EXPECT_NE(small.err.find("over the budget of 0.001 GB"), std::string::npos) << small.err;
+  EXPECT_EQ(rcmsim("run '" + kScenarios + "default.yaml' --max-csv-bytes 0 --out '" + (tmp / "z") + "'",
+                   tmp).status, 1);
+}
+
 TEST(CliHardening, AVideoOverItsBudgetIsRefusedBeforeTheRun) {
   ScratchDir tmp("hard_video");
   const CommandResult r = runShipped(

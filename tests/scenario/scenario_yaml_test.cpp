@@ -45,20 +45,24 @@ TEST(ScenarioYaml, DefaultsAndOverridesAreWrittenOut) {
 }
 
 TEST(ScenarioYaml, AnotherArmsKeysRoundTrip) {
+  // a study folder of its own, with the package folder it names (one that is not there is
+  // refused)
+  const std::string study = ::testing::TempDir() + "rcmsim_yaml_study";
+  std::filesystem::create_directories(study + "/pkgs");
   const Scenario s = loadScenarioFromString(
       "name: t\nrobot:\n  urdf: arms/my.urdf\n  tip_link: tool0\n  package_path: [pkgs]\n"
       "  base_pose: {xyz: [0.1, 0, 0], rpy: [0, 0, 1.5]}\n"
       "tool:\n  mount: {xyz: [0, 0, 0.05], rpy: [0.5, 0, 0]}\n"
       "path:\n  points: [[0, 0, 0], [0, 0, -0.01]]\n",
-      "/data/study/t.yaml");
+      study + "/t.yaml");
   EXPECT_TRUE(s.robot.initial_q_auto);  // the default with robot.urdf set
   EXPECT_EQ(s.robot.acceleration_limits.size(), 0);  // derived from the URDF at run time
   const std::string y = toYaml(s);
-  EXPECT_NE(y.find("  urdf: \"/data/study/arms/my.urdf\"\n"), std::string::npos) << y;
-  EXPECT_NE(y.find("  package_path: [\"/data/study/pkgs\"]\n"), std::string::npos) << y;
+  EXPECT_NE(y.find("  urdf: \"" + study + "/arms/my.urdf\"\n"), std::string::npos) << y;
+  EXPECT_NE(y.find("  package_path: [\"" + study + "/pkgs\"]\n"), std::string::npos) << y;
   EXPECT_NE(y.find("  initial_q: auto"), std::string::npos) << y;
   const Scenario back = loadScenarioFromString(y, "/elsewhere/t.yaml");
-  EXPECT_EQ(back.robot.urdf_resolved, "/data/study/arms/my.urdf");
+  EXPECT_EQ(back.robot.urdf_resolved, study + "/arms/my.urdf");
   EXPECT_EQ(back.robot.tip_link, "tool0");
   EXPECT_EQ(back.robot.base_pose.rpy.z(), 1.5);
   EXPECT_EQ(back.tool.mount.xyz.z(), 0.05);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -156,6 +157,7 @@ TEST(SettingsTable, RobotAndPathLoadBackTheSame) {
       {{"path.frame", "world"}, {"path.corner_radius", "0.001"},
        {"path.points", "[[0.55, 0, 0.25], [0.55, 0, 0.24], [0.56, 0, 0.23]]"}},
   };
+  std::filesystem::create_directories("/tmp/m");  // robot.package_path: [m], beside /tmp/t.yaml
   for (const auto& overrides : cases) {
     SCOPED_TRACE(overrides.front().key);
     // path.points: null leaves the minimal file's points out of a generated path

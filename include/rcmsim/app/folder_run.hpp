@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/run/runner.hpp"
 
 namespace rcmsim::app {
@@ -18,6 +19,7 @@ struct FolderRunOptions {
   bool plots{true};             ///< write the figures (gnuplot)
   std::optional<double> max_time;  ///< s, end the run earlier than `duration`
   long long max_steps{run::kDefaultMaxControlSteps};  ///< the step budget
+  double max_csv_bytes{kDefaultMaxCsvBytes};  ///< the timeseries.csv budget (checkCsvBudget)
   bool progress{false};         ///< the progress line on stderr
   const std::atomic<int>* stop{nullptr};  ///< non-zero ends the run ("interrupted")
   run::TimeseriesSink* rows{nullptr};     ///< the logged rows, besides timeseries.csv
@@ -30,8 +32,8 @@ class FolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Every check of a folder run that writes nothing: the step budget, the folder usable (not a
-/// file, not a device), gnuplot when plots are asked for, the video's settings, cameras, frame
+/// Every check of a folder run that writes nothing: the step budget, the CSV budget, the folder
+/// usable (not a file, not a device), gnuplot when plots are asked for, the video's settings, cameras, frame
 /// budget and ffmpeg. Throws with a one-line message.
 void checkFolderRun(run::Runner& runner, const FolderRunOptions& options);
 

@@ -20,7 +20,7 @@ const std::vector<SuiteMetric>& suiteMetrics();
 
 /// Settings of one `test` or `baseline` invocation.
 struct SuiteOptions {
-  std::vector<std::string> paths;  ///< scenario files or folders (every *.yaml, not recursive)
+  std::vector<std::string> paths;  ///< scenario files or folders (every *.yaml and *.yml, not recursive)
   std::string out_dir;             ///< each case writes DIR/<name>/metrics.json (+ timeseries.csv)
   std::string baseline_dir;        ///< test: compare with DIR/<name>/metrics.json (empty: none)
   double tolerance{0.1};           ///< 1: relative growth allowed over the baseline

@@ -31,6 +31,14 @@ constexpr double kMaxVideoPixels = 2e10;
 /// would hold more than kMaxVideoPixels (the message gives the frames, the size and the cap).
 void checkVideoBudget(const scenario::Scenario& s, double t_end);
 
+/// The largest timeseries.csv a run writes unless told otherwise (--max-csv-bytes): 2 GB.
+constexpr double kDefaultMaxCsvBytes = 2e9;
+
+/// Throws scenario::ScenarioError naming output.log_every when the timeseries.csv of a run of
+/// a `dof`-joint arm up to t_end (s) would hold more than `max_bytes`, estimated at 15 bytes a
+/// field (the shipped runs write 14.4 to 14.5); the message gives the size, rows and columns.
+void checkCsvBudget(const scenario::Scenario& s, double t_end, int dof, double max_bytes);
+
 /// Removes the files a run writes (metrics.json, timeseries.csv, errors.png, path.png,
 /// video.mp4) from `dir`, so that a folder used before never mixes old outputs with new ones;
 /// other files are left alone. Throws std::runtime_error when one cannot be removed.
