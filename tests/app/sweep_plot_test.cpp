@@ -68,11 +68,28 @@ TEST(SweepPlot, CellsAreSortedFailedPointsAreNanAndExpectFailuresAreDrawn) {
   EXPECT_NEAR(d.values[5], 40.0, 1e-9);
   EXPECT_EQ(d.x_label, "control.beta");
 
+  // a grey cell says what it is: failed (status 2 or 3) or run without the metric
+  EXPECT_EQ(d.failed, (std::vector<bool>{false, false, true, true, false, false}));
+
   // swapped axes transpose the grid
   const plot::HeatmapData s =
       sweepHeatmapData(t, "path_error_std_m", "control.v_tissue", "control.beta", 1e6);
   EXPECT_EQ(s.x, d.y);
   EXPECT_NEAR(s.values[1 * 3 + 2], 40.0, 1e-9);  // beta -1, v_tissue 0.1
+}
+
+TEST(SweepPlot, AMetricThatPointsThatRanDoNotHaveIsNotAFailure) {
+  // a kinematic sweep on the trocar force: every point ran (status 0), none has the metric
+  ScratchDir tmp("sweep_plot_na");
+  const std::string csv = writeCsv(tmp,
+                                   "# rcmsim sweep grid_points=2\n"
+                                   "point,control.beta,control.lambda,status,reason,trocar_force_max_n\n"
+                                   "0,-1,5,0,,\n"
+                                   "1,-2,5,0,,\n");
+  writeSweepHeatmap(csv, "trocar_force_max_n", tmp / "h.png", SweepPlotOptions{});
+  const std::string gp = readFile(tmp / "h.gp");
+  EXPECT_NE(gp.find("(no point has a value of it)"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("every point failed"), std::string::npos) << gp;
 }
 
 TEST(SweepPlot, NonNumericAxisKeepsItsOrderAndTexts) {
