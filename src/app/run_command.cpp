@@ -26,6 +26,7 @@
 #include "rcmsim/run/run_outcome.hpp"
 #include "rcmsim/run/model_paths.hpp"
 #include "rcmsim/run/runner.hpp"
+#include "rcmsim/scenario/geometry_warnings.hpp"
 #include "rcmsim/scenario/path_points.hpp"
 #include "rcmsim/sim/world_loader.hpp"
 #include "rcmsim/sim/world_summary.hpp"
@@ -100,6 +101,9 @@ int runCommand(const Args& raw) {
   }
   // what the URDF lacked or the model replaced (missing meshes, stand-in masses): one line each
   for (const std::string& w : runner->robot().warnings) std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
+  for (const std::string& w : scenario::geometryWarnings(runner->scenario())) {
+    std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
+  }
   fo.progress = !a.has("--quiet") && isatty(STDERR_FILENO);
   fo.stop = interruptFlag();
   run::RunMetrics m;
@@ -149,6 +153,7 @@ int validateCommand(const Args& raw) {
     run::Runner runner(s, a.value("--model-dir"));
     runner.worldModel();
     for (const std::string& w : runner.robot().warnings) std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
+    for (const std::string& w : scenario::geometryWarnings(s)) std::fprintf(stderr, "rcmsim: %s\n", w.c_str());
     // what `run` would check before writing anything: gnuplot for the figures, the video
     // settings and ffmpeg
     if (s.output.plots) plot::findGnuplot();

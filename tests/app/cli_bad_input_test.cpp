@@ -154,6 +154,29 @@ TEST(CliBadInput, MalformedUrdfOrMjcfGivesOneLineNamingTheFile) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
+TEST(CliBadInput, LegalButUnlikelyGeometryIsWarnedOfAndStillRuns) {
+  ScratchDir tmp("geometry_warnings");
+  const std::string scenario = "'" + kScenarios + "default.yaml'";
+  // a path that runs 9 cm across the tissue: past the 8 cm the plate reaches
+  const CommandResult wide = rcmsim("validate " + scenario +
+                                        " --param 'path.corner_radius=0' --param "
+                                        "'path.points=[[0, 0, 0], [0, 0, -0.01], [0.09, 0, -0.02]]'",
+                                    tmp);
+  EXPECT_EQ(wide.status, 0) << wide.err;
+  EXPECT_NE(wide.err.find("warning: path.points[2]: the path reaches 0.09 m across the tissue"),
+            std::string::npos) << wide.err;
+  // the incision below the arm's base
+  const CommandResult low = rcmsim("validate " + scenario +
+                                       " --param 'robot.base_pose={xyz: [0, 0, 0.3], rpy: [0, 0, 0]}'",
+                                   tmp);
+  EXPECT_EQ(low.status, 0) << low.err;
+  EXPECT_NE(low.err.find("warning: trocar.position: the incision point is 0.05 m below the arm's base"),
+            std::string::npos) << low.err;
+  // the shipped default has neither
+  const CommandResult plain = rcmsim("validate " + scenario, tmp);
+  EXPECT_EQ(plain.err.find("warning"), std::string::npos) << plain.err;
+}
+
 TEST(CliUsage, UnknownCommandAndOptionExitOne) {
   ScratchDir tmp("usage");
   EXPECT_EQ(rcmsim("frobnicate", tmp).status, 1);
