@@ -40,8 +40,12 @@ function(rcmsim_test name source)
   if(RCMSIM_SANITIZE)
     # third-party leaks at exit (tests/sanitizers/lsan.supp); the processes a test starts
     # (the rcmsim binary) inherit it
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1"
+    # each property value a single item: gtest_discover_tests passes PROPERTIES on as a flat
+    # list, so a list value ("A;B") would shift every name and value after it (it did: the
+    # second variable and the labels were lost)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
+      ENVIRONMENT_MODIFICATION "UBSAN_OPTIONS=set:print_stacktrace=1"
       ${labels})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${labels})
