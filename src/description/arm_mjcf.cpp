@@ -194,9 +194,25 @@ struct Emitter {
                              "' is not physical (a principal moment <= 0 or above the sum of the "
                              "other two); it was raised to the nearest one MuJoCo accepts");
     }
-    os << indent << "<inertial pos=\"" << vec(in.p_BC) << "\" mass=\"" << num(in.mass)
-       << "\" fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " "
-       << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n";
+    os << indent << "<inertial pos=\"" << vec(in.p_BC) << "\" mass=\"" << num(in.mass) << "\" ";
+    if (I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0) {
+      // already principal: MuJoCo's iteration ends at once, exactly
+      os << "fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " 0 0 0\"/>\n";
+      return;
+    }
+    // a full tensor goes in as its principal axes: MuJoCo 2.2.2 diagonalises a fullinertia with
+    // a Jacobi iteration that stops at an off-diagonal of 1e-12 kg m^2, which leaves errors of
+    // about 1e-9 kg m^2 in the compiled tensor; Eigen's decomposition is exact to round-off
+    // (tests/sim/urdf_native_crosscheck_test.cpp)
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+    Eigen::Matrix3d V = eig.eigenvectors();
+    if (V.determinant() < 0.0) V.col(2) *= -1.0;
+    Eigen::Quaterniond q(V);
+    q.normalize();
+    if (q.w() < 0.0) q.coeffs() *= -1.0;
+    const Eigen::Vector3d l = eig.eigenvalues();
+    os << "quat=\"" << num(q.w()) << " " << num(q.x()) << " " << num(q.y()) << " " << num(q.z())
+       << "\" diaginertia=\"" << vec(l) << "\"/>\n";
   }
 
   void geoms(std::ostream& os, const ArmBody& b, int body, const std::string& indent) {

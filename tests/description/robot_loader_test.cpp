@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include "rcmsim/control/kinematics.hpp"
@@ -71,7 +72,8 @@ TEST(RobotLoader, ContinuousJointsZeroAndMissingMassAndFullInertias) {
   o.q_servo = control::JointVector::Zero(7);
   const ArmMjcf m = generateArmMjcf(d, o);
   EXPECT_NE(m.bodies.find("limited=\"false\""), std::string::npos);
-  EXPECT_NE(m.bodies.find("fullinertia="), std::string::npos);
+  // full tensors (off-diagonal, or rotated by the inertial rpy) go in as principal axes
+  EXPECT_TRUE(std::regex_search(m.bodies, std::regex("<inertial [^>]*mass=\"[^\"]*\" quat=\"[^\"]*\" diaginertia=")));
 }
 
 TEST(RobotLoader, CombineMovesInertiasToTheCommonCentreOfMass) {

@@ -5,6 +5,9 @@ rcmsim_test(warnings_test warnings_test.cpp LIBS rcmsim::sim rcmsim::description
 rcmsim_test(world_summary_test world_summary_test.cpp LIBS rcmsim::sim rcmsim::description)
 rcmsim_test(kinematics_crosscheck_test kinematics_crosscheck_test.cpp
             LIBS rcmsim::sim rcmsim::description rcmsim::control)
+# the generated arm against MuJoCo's own URDF compile of the same file
+rcmsim_test(urdf_native_crosscheck_test urdf_native_crosscheck_test.cpp
+            LIBS rcmsim::sim rcmsim::description rcmsim::control)
 rcmsim_test(dynamic_plant_test dynamic_plant_test.cpp LIBS rcmsim::sim rcmsim::description)
 # replaces the global operator new to count allocations: kept in its own binary
 # (normal builds only: the sanitizers own operator new)
