@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "rcmsim/description/arm_mjcf.hpp"
+#include "rcmsim/description/robot_loader.hpp"
 #include "rcmsim/description/urdf_loader.hpp"
 #include "rcmsim/scenario/path_csv.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
@@ -49,12 +51,25 @@ void pathCsvText(const std::uint8_t* data, std::size_t size) {
 
 void urdfText(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  description::RobotDescription d;
   try {
-    (void)description::loadArmModelFromUrdfString(text, "fuzz.urdf", "");
+    description::RobotSource src;
+    src.urdf_path = "fuzz.urdf";
+    d = description::loadRobotDescriptionFromString(text, src);
   } catch (const description::UrdfError& e) {
     oneLine("urdf", e.what());
+    return;
   } catch (const std::exception& e) {
     broken("urdf: an exception other than UrdfError", e.what());
+  }
+  // what loads must generate: the MJCF generator takes any description the loader accepts
+  try {
+    description::ArmMjcfOptions o;
+    o.q_servo = control::JointVector::Zero(d.dof());
+    const description::ArmMjcf m = description::generateArmMjcf(d, o);
+    if (m.dof != d.dof() || m.bodies.empty() || m.actuators.empty()) broken("urdf", "an empty MJCF");
+  } catch (const std::exception& e) {
+    broken("urdf: the MJCF generator threw on a loaded description", e.what());
   }
 }
 
