@@ -31,6 +31,13 @@ const char* baseFor(const std::string& key) {
   return kMinimal;
 }
 
+std::string io_number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
 std::string docsBlock(const std::string& section) {
   std::ifstream in(std::string(RCMSIM_TEST_DIR) + "/../docs/scenario-format.md");
   std::stringstream ss;
@@ -138,6 +145,99 @@ TEST(SettingsTable, TheDefaultsLoadAndTheYamlLoadsBackTheSame) {
   EXPECT_EQ(toYaml(back).substr(toYaml(back).find("control:")),
             toYaml(changed).substr(toYaml(changed).find("control:")));
   EXPECT_EQ(d.control.period, 0.001);
+}
+
+// the value that YAML text written by toYaml() gives `key` ("control.augmented.k_task"), found by
+// its nesting (two spaces a level), comments dropped; "(missing)" when it is not there
+std::string yamlValue(const std::string& yaml, const std::string& key) {
+  std::vector<std::string> parts;
+  for (std::size_t a = 0, b; a <= key.size(); a = b + 1) {
+    b = key.find('.', a);
+    if (b == std::string::npos) b = key.size();
+    parts.push_back(key.substr(a, b - a));
+  }
+  std::istringstream in(yaml);
+  std::string line;
+  std::size_t level = 0;
+  while (std::getline(in, line)) {
+    const std::size_t indent = line.find_first_not_of(' ');
+    if (indent == std::string::npos || line[indent] == '#') continue;
+    if (indent < 2 * level) return "(missing)";  // left the section without finding it
+    if (indent != 2 * level) continue;
+    const std::string head = parts[level] + ":";
+    if (line.compare(indent, head.size(), head) != 0) continue;
+    if (level + 1 < parts.size()) {
+      ++level;
+      continue;
+    }
+    std::string v = line.substr(indent + head.size());
+    const std::size_t comment = v.find("  #");
+    if (comment != std::string::npos) v = v.substr(0, comment);
+    const std::size_t a = v.find_first_not_of(' ');
+    return a == std::string::npos ? "" : v.substr(a);
+  }
+  return "(missing)";
+}
+
+// Every numeric setting changed from its default appears in toYaml() with the value it was
+// given, and reads back to it: a key that the writer drops, or writes under another name, fails
+// here (comparing two dumps with each other could not see it: the key would vanish from both).
+TEST(SettingsTable, EveryChangedNumberIsWrittenWithItsValueAndReadBack) {
+  int checked = 0;
+  std::vector<std::string> unchanged;
+  for (const SettingInfo& s : settingsTable()) {
+    if (!s.default_is_value || s.per_joint || s.components != 1 || s.unit == "enum" || s.unit == "string") continue;
+    double d = 0.0;
+    try {
+      d = std::stod(s.default_text);
+    } catch (const std::exception&) {
+      continue;  // not a number (a flag, a list)
+    }
+    const bool integer = s.range.find("integer") != std::string::npos || s.range.find("even") != std::string::npos;
+    std::vector<std::string> candidates;
+    if (integer) {
+      for (int k : {2, 1, 4}) candidates.push_back(std::to_string(static_cast<long>(d) + k));
+    } else {
+      for (double f : {1.25, 0.8, 2.0}) {
+        if (d != 0.0) candidates.push_back(io_number(d * f));
+      }
+      for (const char* v : {"0.5", "0.001", "1", "-0.5"}) candidates.push_back(v);
+    }
+    bool done = false;
+    for (const std::string& v : candidates) {
+      Scenario changed;
+      std::vector<ParamOverride> params{{s.key, v}};
+      // the incision readings are read only when the controller measures the incision
+      if (s.key.rfind("sensing.trocar_", 0) == 0) params.push_back({"control.incision_estimate", "measured"});
+      try {
+        changed = loadScenarioFromString(baseFor(s.key), "t.yaml", params);
+      } catch (const ScenarioError&) {
+        continue;  // outside its range, or against another rule: the next candidate
+      }
+      SCOPED_TRACE(s.key + "=" + v);
+      const std::string y = toYaml(changed);
+      const std::string written = yamlValue(y, s.key);
+      ASSERT_NE(written, "(missing)") << y;
+      EXPECT_DOUBLE_EQ(std::stod(written), std::stod(v));
+      const Scenario back = loadScenarioFromString(y, "back.yaml");
+      const std::string again = yamlValue(toYaml(back), s.key);
+      ASSERT_NE(again, "(missing)");
+      EXPECT_DOUBLE_EQ(std::stod(again), std::stod(v));
+      done = true;
+      break;
+    }
+    if (done) {
+      ++checked;
+    } else {
+      unchanged.push_back(s.key);
+    }
+  }
+  std::printf("  %d numeric settings changed and read back; no candidate value loaded for %zu:",
+              checked, unchanged.size());
+  for (const std::string& k : unchanged) std::printf(" %s", k.c_str());
+  std::printf("\n");
+  EXPECT_GE(checked, 49);
+  EXPECT_TRUE(unchanged.empty());
 }
 
 // the sections with their own shapes (per-joint lists, auto, paths, a path type's keys) are
