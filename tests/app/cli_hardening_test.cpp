@@ -168,8 +168,13 @@ TEST(CliHardening, AnInterruptedSweepResumesToTheSameBytes) {
                            "default.yaml' --param control.v_tissue=0.001:0.003:6 --param control.lambda=10,20 "
                            "--jobs 2 --quiet --no-plots";
   rcmsim(args + " --out '" + (tmp / "full") + "'", tmp);
+  // the cut comes once the partial file holds a finished point (not after a fixed sleep, which
+  // raced the sweep on a loaded machine)
+  const std::string partial = tmp / "cut/sweep.partial.csv";
   const CommandResult cut = runShell("{ '" + std::string(RCMSIM_BINARY) + "' " + args + " --out '" + (tmp / "cut") +
-                                         "' & pid=$!; sleep 0.7; kill -INT $pid; wait $pid; }",
+                                         "' & pid=$!; for i in $(seq 1 600); do "
+                                         "[ -f '" + partial + "' ] && grep -q '^[0-9]' '" + partial + "' && break; "
+                                         "sleep 0.05; done; kill -INT $pid; wait $pid; }",
                                      tmp);
   EXPECT_EQ(cut.status, 130) << cut.err;
   EXPECT_NE(cut.err.find("--resume"), std::string::npos) << cut.err;

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_test_util.hpp"
 
@@ -82,6 +84,107 @@ TEST(CliSuite, AWorseGainFailsTheCaseNamingTheMetric) {
   EXPECT_NE(x.find("failures=\"1\""), std::string::npos) << x;
   EXPECT_EQ(countOf(x, "<failure "), 1);
   EXPECT_NE(x.find("rcm_max: baseline"), std::string::npos) << x;
+}
+
+// the number at a dotted key path of metrics.json text ("insertion.rcm_error_m.max"): where it
+// starts and how long it is (found key by key, each after the one before)
+std::pair<std::size_t, std::size_t> jsonNumberAt(const std::string& json, const std::string& path) {
+  std::size_t at = 0;
+  for (std::size_t a = 0, b; a <= path.size(); a = b + 1) {
+    b = path.find('.', a);
+    if (b == std::string::npos) b = path.size();
+    at = json.find("\"" + path.substr(a, b - a) + "\":", at);
+    if (at == std::string::npos) return {std::string::npos, 0};
+    at = json.find(':', at) + 1;
+  }
+  while (json[at] == ' ') ++at;
+  const std::size_t end = json.find_first_of(",}\n", at);
+  return {at, end - at};
+}
+
+// the limit is baseline + tolerance * |baseline| for every compared metric, a negative baseline
+// included: a run above its baseline passes within the tolerance and fails beyond it, naming
+// the metric (a suite that ignored its tolerance, or scaled a negative baseline by 1 + T,
+// fails here)
+TEST(CliSuite, EveryComparedMetricPassesWithinTheToleranceAndFailsBeyondIt) {
+  ScratchDir tmp("suite_tolerance");
+  const std::string suite = copyScenario(tmp, "suite", "");
+  ASSERT_EQ(rcmsim("baseline '" + suite + "' --out '" + (tmp / "base") + "'", tmp).status, 0);
+  const std::string metrics = tmp / "base/paper_replication/metrics.json";
+  const std::string original = readFile(metrics);
+  struct Case {
+    std::string path, label;
+    double scale;             // the baseline is set to scale * (the value measured now)
+    double pass_t, fail_t;    // tolerances that pass and fail
+  };
+  // 1/1.05 of the value: +5 % now; a negative baseline of -1/3 of it: limit (T - 1)/3 of it
+  const std::vector<Case> cases = {
+      {"insertion.rcm_error_m.max", "rcm_max", 1 / 1.05, 0.1, 0.02},
+      {"insertion.rcm_error_m.rms", "rcm_rms", 1 / 1.05, 0.1, 0.02},
+      {"insertion.path_error_m.rms", "path_rms", 1 / 1.05, 0.1, 0.02},
+      {"insertion.rcm_drift.slope_m_per_s", "rcm_drift_slope", 1 / 1.05, 0.1, 0.02},
+      {"insertion.rcm_drift.end_over_start", "rcm_drift_ratio", 1 / 1.05, 0.1, 0.02},
+      {"insertion.rcm_drift.slope_m_per_s", "rcm_drift_slope", -1.0 / 3.0, 4.5, 3.5},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.path + " x " + std::to_string(c.scale));
+    const auto [at, len] = jsonNumberAt(original, c.path);
+    ASSERT_NE(at, std::string::npos);
+    const double now = std::stod(original.substr(at, len));
+    ASSERT_GT(now, 0.0);  // the cases above assume a positive value now
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", c.scale * now);
+    std::string edited = original;
+    edited.replace(at, len, buf);
+    writeText(metrics, edited);
+    const auto test = [&](double t) {
+      return rcmsim("test '" + suite + "' --baseline '" + (tmp / "base") + "' --tolerance " + std::to_string(t) +
+                        " --out '" + (tmp / "out") + "'",
+                    tmp);
+    };
+    const CommandResult pass = test(c.pass_t);
+    EXPECT_EQ(pass.status, 0) << pass.out << pass.err;
+    const CommandResult fail = test(c.fail_t);
+    EXPECT_EQ(fail.status, 4) << fail.out << fail.err;
+    EXPECT_NE(fail.out.find(c.label + ": baseline"), std::string::npos) << fail.out;
+  }
+  writeText(metrics, original);
+}
+
+// the suite's exit is the worst of its cases, bad input (2) over an aborted run (3) over a
+// missed expectation (4), whatever order the files come in (docs/regression-tests.md)
+TEST(CliSuite, TheExitIsBadInputOverAbortOverAMissedExpectInAnyOrder) {
+  ScratchDir tmp("suite_precedence");
+  std::string text = readFile(copyScenario(tmp, "src", "") + "/paper_replication.yaml");
+  const auto named = [&](const std::string& name) {
+    std::string t = text;
+    t.replace(t.find("name: paper_replication"), 23, "name: " + name);
+    return t;
+  };
+  // the abort is the watchdog on a tiny RCM limit; the miss, an RCM max no run reaches
+  std::string abort = named("abort");
+  ASSERT_EQ(abort.find("\nwatchdog:"), std::string::npos);
+  abort += "watchdog:\n  rcm_error_limit: 1e-12\n";
+  std::string miss = named("miss");
+  const std::string shipped_max = "  rcm_error_max: 1.0e-6 ";
+  ASSERT_NE(miss.find(shipped_max), std::string::npos);
+  miss.replace(miss.find(shipped_max), shipped_max.size(), "  rcm_error_max: 1e-12 ");
+  const std::string bad = "name: bad\nnot_a_key: 1\n";
+  const auto suite = [&](const std::string& folder, const std::vector<std::pair<std::string, std::string>>& files) {
+    std::filesystem::create_directories(tmp / folder);
+    for (const auto& [file, body] : files) writeText(tmp / (folder + "/" + file), body);
+    return rcmsim("test '" + (tmp / folder) + "' --out '" + (tmp / (folder + "_out")) + "'", tmp);
+  };
+  const CommandResult all = suite("all", {{"a_miss.yaml", miss}, {"b_abort.yaml", abort}, {"c_bad.yaml", bad}});
+  EXPECT_EQ(all.status, 2) << all.out << all.err;
+  const CommandResult two = suite("two", {{"a_miss.yaml", miss}, {"b_abort.yaml", abort}});
+  EXPECT_EQ(two.status, 3) << two.out << two.err;
+  const CommandResult reversed = suite("reversed", {{"a_abort.yaml", abort}, {"b_miss.yaml", miss}});
+  EXPECT_EQ(reversed.status, 3) << reversed.out << reversed.err;
+  const CommandResult one = suite("one", {{"a_miss.yaml", miss}});
+  EXPECT_EQ(one.status, 4) << one.out << one.err;
+  const CommandResult first_bad = suite("first_bad", {{"a_bad.yaml", bad}, {"b_miss.yaml", miss}});
+  EXPECT_EQ(first_bad.status, 2) << first_bad.out << first_bad.err;
 }
 
 // a baseline is a contract: it holds what it compares, and says what it was made from

@@ -121,6 +121,45 @@ TEST(CliSweep, ARunThatNeverInsertsHasEmptyCellsNotFalseZeros) {
   EXPECT_EQ(cell("sim_time_s"), "1");
 }
 
+// --resume keeps the rows it finds and runs only the points that are missing: a stored row
+// that was edited stays as it is (a resume that recomputed every point would restore it)
+TEST(CliSweep, AResumeKeepsTheRowsItFindsAndRunsOnlyTheMissingPoints) {
+  ScratchDir tmp("sweep_resume_rows");
+  const std::string sweep = "sweep '" + kScenarios + "paper_replication.yaml' --param control.beta=-10,-8,-6,-5 --no-plots ";
+  ASSERT_EQ(rcmsim(sweep + "--quiet --out '" + (tmp / "full") + "'", tmp).status, 0);
+  const std::string full = readFile(tmp / "full/sweep.csv");
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(full);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  ASSERT_EQ(lines.size(), 9u);  // 4 comment lines, the header, 4 points
+  // points 0 and 2 done, point 0 with a marker for its RCM max
+  std::string row0 = lines[5];
+  const std::size_t column = [&] {
+    std::istringstream h(lines[4]);
+    std::size_t i = 0;
+    for (std::string name; std::getline(h, name, ','); ++i) {
+      if (name == "rcm_error_max_m") return i;
+    }
+    return std::string::npos;
+  }();
+  ASSERT_NE(column, std::string::npos);
+  std::size_t a = 0;
+  for (std::size_t i = 0; i < column; ++i) a = row0.find(',', a) + 1;
+  row0.replace(a, row0.find(',', a) - a, "0.123");
+  std::filesystem::create_directories(tmp / "cut");
+  std::ofstream(tmp / "cut/sweep.partial.csv") << lines[0] << "\n" << lines[1] << "\n" << lines[2] << "\n"
+                                                << lines[3] << "\n" << lines[4] << "\n" << row0 << "\n"
+                                                << lines[7] << "\n";
+  const CommandResult r = rcmsim(sweep + "--resume '" + (tmp / "cut") + "'", tmp);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 points taken from the interrupted sweep"), std::string::npos) << r.out;
+  std::string expected = full;
+  expected.replace(expected.find(lines[5]), lines[5].size(), row0);
+  EXPECT_EQ(readFile(tmp / "cut/sweep.csv"), expected);
+}
+
 // a sweep's identity (docs/sweeps.md): the scenario's content, the axes with their values and
 // the --set pairs are in sweep.csv's head; --resume and sweep-merge refuse another sweep's rows,
 // naming what differs
