@@ -261,6 +261,67 @@ TEST_F(EnforcedLimitsTest, SharpCornersAtOneKilohertzStayAdmissibleOnThePath) {
   EXPECT_GT(rr.a, 10.0);
 }
 
+// docs/command-limits.md: during the approach the whole twist is capped at max_tip_speed (tip)
+// and max_tool_angular_speed; from the default start both caps are reached, so a looser cap
+// shows
+TEST_F(EnforcedLimitsTest, TheApproachTwistIsCappedInTipAndAngularSpeed) {
+  const double dt = cfg.period;
+  ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);
+  KinematicPlant plant(arm, PlantMode::Joint);
+  std::vector<test::StepRecord> log;
+  ASSERT_TRUE(test::runLoop(stack, plant, test::defaultQ(), dt, 4000, log));
+  double v_max = 0.0, w_max = 0.0;
+  int approach = 0;
+  for (const test::StepRecord& s : log) {
+    if (s.out.phase != Phase::Approach) break;
+    const Eigen::Vector3d v = s.out.twist_E.head<3>(), w = s.out.twist_E.tail<3>();
+    v_max = std::max(v_max, (v + w.cross(tool.p_FT())).norm());
+    w_max = std::max(w_max, w.norm());
+    ++approach;
+  }
+  std::printf("approach: %d steps, tip speed max %.6g m/s (cap %.3g), angular max %.6g rad/s (cap %.3g)\n",
+              approach, v_max, cfg.max_tip_speed, w_max, cfg.max_tool_angular_speed);
+  ASSERT_GT(approach, 100);
+  EXPECT_LE(v_max, cfg.max_tip_speed * (1.0 + 1e-9));
+  EXPECT_LE(w_max, cfg.max_tool_angular_speed * (1.0 + 1e-9));
+  // the caps bind (else this test could not see them)
+  EXPECT_GE(std::max(v_max / cfg.max_tip_speed, w_max / cfg.max_tool_angular_speed), 0.99);
+}
+
+// docs/command-limits.md: the path's speed scale rises from rest to full no faster than
+// lambda / speed_ramp_time_constants (5 time constants of the alignment); a shorter ramp is
+// faster, so the bound is the ramp's and not the joint limits'
+TEST_F(EnforcedLimitsTest, ThePathSpeedRampsNoFasterThanLambdaOverTheRampConstants) {
+  const double dt = cfg.period;
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  ASSERT_TRUE(test::approachDryRun(arm, tool, p_WR, cfg, PlantMode::Joint, test::defaultQ(), dt, a_W));
+  const Path path(test::replicationPathPoints(p_WR, a_W));
+  const auto rampRate = [&](const ControllerConfig& c) {
+    ControlStack stack(arm, tool, path, p_WR, c);
+    KinematicPlant plant(arm, PlantMode::Joint);
+    std::vector<test::StepRecord> log;
+    EXPECT_TRUE(test::runLoop(stack, plant, test::defaultQ(), dt, 60000, log));
+    double rate = 0.0, sigma_max = 0.0;
+    for (std::size_t k = 1; k < log.size(); ++k) {
+      if (log[k].out.phase != Phase::Insertion || log[k - 1].out.phase != Phase::Insertion) continue;
+      rate = std::max(rate, (log[k].out.speed_scale - log[k - 1].out.speed_scale) / dt);
+      sigma_max = std::max(sigma_max, log[k].out.speed_scale);
+    }
+    EXPECT_GT(sigma_max, 0.99);  // it reaches full speed
+    return rate;
+  };
+  const double rate = rampRate(cfg);
+  ControllerConfig fast = cfg;
+  fast.speed_ramp_time_constants = 0.5;
+  const double fast_rate = rampRate(fast);
+  const double bound = cfg.lambda / cfg.speed_ramp_time_constants;
+  std::printf("speed scale: max rate %.6g 1/s (bound %.3g); with 0.5 time constants %.6g 1/s\n", rate, bound,
+              fast_rate);
+  EXPECT_LE(rate, bound * (1.0 + 1e-9));
+  EXPECT_GE(rate, 0.9 * bound);
+  EXPECT_GT(fast_rate, 1.5 * bound);
+}
+
 TEST_F(EnforcedLimitsTest, TheFirstCommandFromRestIsJerkLimited) {
   ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);
   ControlStepResult out;
