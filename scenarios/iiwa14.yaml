@@ -102,9 +102,9 @@ path:
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # on 2026-12-15 (docs/robots.md)
+                                 # on 2026-12-18 (docs/robots.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 3e-06          # m, measured 2e-06
-  rcm_error_rms: 8.7e-07          # m, measured 5.79e-07
-  path_error_rms: 7.6e-06         # m, measured 5.06e-06
+  rcm_error_max: 3.0e-6         # m, measured 2e-06
+  rcm_error_rms: 8.6e-7           # m, measured 5.79e-07
+  path_error_rms: 7.5e-6          # m, measured 5.06e-06

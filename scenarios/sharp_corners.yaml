@@ -21,9 +21,9 @@ path:
     - [0.003, -0.002, -0.022]
     - [0.003, 0.003, -0.027]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-15, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 2.4e-5          # m, measured 1.11e-05
-  rcm_error_rms: 6.0e-6          # m, measured 2.89e-06
-  path_error_rms: 7.9e-6         # m, measured 4.33e-06
+  rcm_error_max: 1.6e-5          # m, measured 1.11e-05
+  rcm_error_rms: 4.3e-6          # m, measured 2.89e-06
+  path_error_rms: 6.4e-6         # m, measured 4.33e-06
