@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_test_util.hpp"
@@ -40,21 +42,54 @@ std::string withoutTimes(const std::string& json) {
   return out;
 }
 
+// A file with every disturbance on, each set to zero by --param, runs bit for bit as the file
+// without them; and each one left on alone changes the run (so every --param below reaches
+// what it names: a key that did nothing would pass the first half and fail the second).
 TEST(CliDisturbance, EveryDisturbanceAtZeroGivesTheUndisturbedRunBitForBit) {
   ScratchDir tmp("dist_zero");
   const std::string opts = "--quiet --no-plots --max-time 13";
+  std::string text = readFile(std::string(RCMSIM_SCENARIO_DIR) + "/default.yaml");
+  const auto insertAfter = [&](const std::string& line, const std::string& what) {
+    const std::size_t at = text.find("\n" + line + "\n");
+    ASSERT_NE(at, std::string::npos) << line;
+    text.insert(at + line.size() + 2, what);
+  };
+  insertAfter("control:", "  incision_estimate: measured\n");
+  insertAfter("robot:", "  joint_friction: 0.5\n");
+  ASSERT_EQ(text.find("\nsensing:"), std::string::npos);
+  ASSERT_EQ(text.find("\ndisturbance:"), std::string::npos);
+  text += "sensing:\n  joint_noise_std: 2.0e-6\n  command_delay: 2\n"
+          "disturbance:\n  trocar_motion:\n    amplitude: [0, 0, 0.001]\n  registration_error: [0.0002, 0, 0]\n";
+  const std::string disturbed = tmp / "disturbed.yaml";
+  std::ofstream(disturbed) << text;
+  const std::vector<std::pair<std::string, std::string>> zeros = {
+      {"disturbance.trocar_motion.amplitude", "[0, 0, 0]"},
+      {"disturbance.registration_error", "[0, 0, 0]"},
+      {"control.incision_estimate", "nominal"},
+      {"sensing.joint_noise_std", "0"},
+      {"sensing.command_delay", "0"},
+      {"robot.joint_friction", "0"},
+  };
+  const auto run = [&](const std::string& out, std::size_t keep) {
+    std::string args = "run '" + disturbed + "' " + opts + " --out '" + (tmp / out) + "'";
+    for (std::size_t i = 0; i < zeros.size(); ++i) {
+      if (i != keep) args += " --param '" + zeros[i].first + "=" + zeros[i].second + "'";
+    }
+    return rcmsim(args, tmp);
+  };
   ASSERT_EQ(runShipped("default.yaml", opts, tmp / "plain", tmp).status, 4);  // stopped early
-  const std::string zeros =
-      " --param 'disturbance.trocar_motion.amplitude=[0, 0, 0]' --param "
-      "'disturbance.registration_error=[0, 0, 0]' --param control.incision_estimate=nominal "
-      "--param sensing.joint_noise_std=0 --param sensing.command_delay=0 --param "
-      "robot.joint_friction=0 --param seed=9";
-  ASSERT_EQ(runShipped("default.yaml", opts + zeros, tmp / "zero", tmp).status, 4);
-  EXPECT_EQ(readFile(tmp / "plain/timeseries.csv"), readFile(tmp / "zero/timeseries.csv"));
-  std::string a = withoutTimes(readFile(tmp / "plain/metrics.json"));
-  std::string b = withoutTimes(readFile(tmp / "zero/metrics.json"));
-  b.replace(b.find("\"seed\": 9"), 9, "\"seed\": 1");
-  EXPECT_EQ(a, b);
+  ASSERT_EQ(run("zero", zeros.size()).status, 4);
+  const std::string plain = readFile(tmp / "plain/timeseries.csv");
+  ASSERT_GT(plain.size(), 10000u);
+  EXPECT_EQ(plain, readFile(tmp / "zero/timeseries.csv"));
+  EXPECT_EQ(withoutTimes(readFile(tmp / "plain/metrics.json")), withoutTimes(readFile(tmp / "zero/metrics.json")));
+  for (std::size_t k = 0; k < zeros.size(); ++k) {
+    SCOPED_TRACE(zeros[k].first + " left on");
+    const std::string out = "on_" + std::to_string(k);
+    const CommandResult r = run(out, k);
+    ASSERT_TRUE(r.status == 0 || r.status == 4) << r.err;
+    EXPECT_NE(readFile(tmp / (out + "/timeseries.csv")), plain);
+  }
 }
 
 TEST(CliDisturbance, SeededNoiseRerunsAreIdenticalAndAnotherSeedDiffers) {

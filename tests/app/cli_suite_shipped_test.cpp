@@ -68,7 +68,7 @@ const std::map<std::string, std::string>& expectMetric() {
 // docs/scenario-format.md: every band of a shipped file is at most 1.5 times the figure its
 // comment gives, and at least that figure; the figure is what the run measures now (within
 // the comment's 3 digits). Loose bands let a 58 % regression of helix's RCM max through.
-TEST(CliSuite, ShippedExpectBandsAreAtMostOneAndAHalfTimesTheMeasuredFigure) {
+TEST(CliSuite, ShippedExpectBandsAreAtMostOneAndAHalfTimesTheMeasuredFigure) {  // and no safety net
   ScratchDir tmp("suite_bands");
   const CommandResult b = rcmsim("baseline '" + kScenarios + "' --jobs 2 --out '" + (tmp / "base") + "'", tmp);
   ASSERT_EQ(b.status, 0) << b.out << b.err;
@@ -88,6 +88,20 @@ TEST(CliSuite, ShippedExpectBandsAreAtMostOneAndAHalfTimesTheMeasuredFigure) {
     ASSERT_TRUE(now.has_value()) << metrics;
     EXPECT_NEAR(band.measured / *now, 1.0, 0.005) << "the comment's figure is not what the run measures";
   }
+  // docs/command-limits.md: on every shipped scenario the safety net acts on no step and no
+  // controlled stop is needed; the command is admissible
+  int runs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp / "base")) {
+    const std::string metrics = (entry.path() / "metrics.json").string();
+    if (!std::filesystem::exists(metrics)) continue;
+    SCOPED_TRACE(metrics);
+    const run::FlatJson json = run::FlatJson::readFile(metrics);
+    EXPECT_EQ(json.number("command.limited_steps"), std::optional<double>(0.0));
+    EXPECT_EQ(json.number("command.stop_steps"), std::optional<double>(0.0));
+    EXPECT_EQ(json.text("command.admissible"), std::optional<std::string>("true"));
+    ++runs;
+  }
+  EXPECT_EQ(runs, 12);
 }
 
 TEST(CliSuite, ShippedScenariosPassAgainstTheirOwnBaseline) {
