@@ -103,6 +103,11 @@ Solve solveFrom(const ArmModel& arm, const ToolModel& tool, const Eigen::Vector3
     q += dq;
     for (int i = 0; i < n; ++i) q[i] = std::clamp(q[i], lo[i], hi[i]);
   }
+  // a continuous joint's angle in [-pi, pi]: the same pose, and the angle a user reads and the
+  // CSV records starts where one expects it (the search may wander several turns)
+  for (int i = 0; i < n; ++i) {
+    if (!arm.joints[i].limited()) q[i] = std::remainder(q[i], 2.0 * kPi);
+  }
   out.q = q;
   return out;
 }
