@@ -41,7 +41,8 @@ const CommandSpec kCommands[] = {
      "      more than 10^8 control steps is refused unless --max-steps N allows it, and one whose\n"
      "      timeseries.csv would exceed about 2 GB unless --max-csv-bytes N allows it. Ctrl-C\n"
      "      (SIGINT) or SIGTERM ends the run at the next step with every output closed (exit 130 /\n"
-     "      143).\n",
+     "      143). --quiet prints one line (how it ended, RCM max, path RMS, DIR) instead of the\n"
+     "      summary, and no progress bar; warnings and errors still go to stderr.\n",
      runCommand,
      {{"--quiet", "--video", "--no-plots", "--no-video"}, {"--out", "--max-time", "--max-steps", "--max-csv-bytes", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"validate",

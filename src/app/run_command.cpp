@@ -118,8 +118,20 @@ int runCommand(const Args& raw) {
   }
   const std::string out_dir = fo.out_dir;
 
-  std::fputs(run::metricsSummary(m).c_str(), stdout);
-  std::printf("  outputs   : %s/\n", out_dir.c_str());
+  if (a.has("--quiet")) {
+    // one line: how it ended, the headline figure, where the outputs are
+    if (m.reached_insertion) {
+      std::printf("%s: %s, RCM max %.3g m, path RMS %.3g m -> %s/\n", m.scenario.c_str(),
+                  m.completed ? m.end_reason.c_str() : ("ABORTED: " + m.abort_reason).c_str(),
+                  m.rcm_error_m.max(), m.path_error_m.rms(), out_dir.c_str());
+    } else {
+      std::printf("%s: %s, insertion not reached -> %s/\n", m.scenario.c_str(),
+                  m.completed ? m.end_reason.c_str() : ("ABORTED: " + m.abort_reason).c_str(), out_dir.c_str());
+    }
+  } else {
+    std::fputs(run::metricsSummary(m).c_str(), stdout);
+    std::printf("  outputs   : %s/\n", out_dir.c_str());
+  }
   if (!m.completed && m.abort_reason == "interrupted") {
     printError("run interrupted by signal " + std::to_string(interruptSignal()) +
                ": metrics.json and timeseries.csv hold the run up to then");

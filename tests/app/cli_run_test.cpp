@@ -168,6 +168,23 @@ TEST(CliRun, ARunStoppedInTheApproachReportsNullsNotZeros) {
   EXPECT_NE(r.out.find("approach : not finished after 2.000 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("insertion: not reached"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("RCM error : max 0 m"), std::string::npos) << r.out;
+  // --quiet: one line, which says the same
+  const CommandResult q = runShipped("default.yaml", "--no-plots --quiet --max-time 2", tmp / "q", tmp);
+  EXPECT_EQ(q.status, 4);
+  EXPECT_EQ(lineCount(q.out), 1) << q.out;
+  EXPECT_NE(q.out.find("default: duration, insertion not reached -> "), std::string::npos) << q.out;
+}
+
+TEST(CliRun, QuietPrintsOneLineWithTheHeadlineFigures) {
+  ScratchDir tmp("run_quiet");
+  const CommandResult q = runShipped("paper_replication.yaml", "--no-plots --quiet", tmp / "q", tmp);
+  EXPECT_EQ(q.status, 0) << q.err;
+  EXPECT_EQ(lineCount(q.out), 1) << q.out;
+  EXPECT_EQ(q.out.rfind("paper_replication: path_end, RCM max ", 0), 0u) << q.out;
+  EXPECT_NE(q.out.find(" m, path RMS "), std::string::npos) << q.out;
+  EXPECT_NE(q.out.find("-> " + (tmp / "q") + "/\n"), std::string::npos) << q.out;
+  const CommandResult full = runShipped("paper_replication.yaml", "--no-plots", tmp / "f", tmp);
+  EXPECT_GT(lineCount(full.out), 4) << full.out;
 }
 
 TEST(CliRun, AReusedFolderKeepsNoOutputOfTheEarlierRun) {
