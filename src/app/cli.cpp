@@ -81,26 +81,29 @@ const CommandSpec kCommands[] = {
      {{"--log", "--linear"}, {"--metric", "--x", "--y", "--out", "--width", "--height"}, {}, {}}},
     {"compare",
      "  rcmsim compare SCENARIO.yaml --out DIR [--methods M1,M2,...] [--param KEY=VALUE]...\n"
-     "                                [--jobs N] [--max-time SECONDS] [--no-plots] [--no-expect] [--quiet]\n",
+     "                                [--jobs N] [--max-time SECONDS] [--no-plots] [--no-expect] [--quiet]\n"
+     "                                [--max-csv-bytes N]\n",
      "      Runs the scenario once per controller method (default: task_priority,augmented_jacobian,\n"
      "      weighted; docs/controllers.md), in parallel. Writes DIR/<method>/ (as `run` does),\n"
      "      DIR/compare.csv (one row per method: metrics and exit status), DIR/compare.md (the same\n"
      "      as a table) and DIR/compare_errors.png (RCM and path errors of every method over the\n"
      "      insertion). --no-expect skips the scenario's `expect` thresholds (they are usually set\n"
      "      for one method). Exits 4 when any method's run failed (aborted or missed an `expect`),\n"
-     "      naming the first.\n",
+     "      naming the first. Each method's timeseries.csv has run's budget (--max-csv-bytes).\n",
      compareCommand,
-     {{"--quiet", "--no-plots", "--no-expect"}, {"--out", "--methods", "--jobs", "--max-time", "--model-dir"}, {"--param"}, {"--model-dir"}}},
+     {{"--quiet", "--no-plots", "--no-expect"}, {"--out", "--methods", "--jobs", "--max-time", "--max-csv-bytes", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"test",
      "  rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]\n"
-     "                      [--jobs N]\n",
+     "                      [--jobs N] [--max-csv-bytes N]\n",
      "      Runs every scenario under the files or folders (*.yaml) as a regression suite: a case\n"
      "      passes when its run completes, meets its `expect` and, with --baseline, none of RCM\n"
      "      max/RMS, path RMS, RCM drift slope/ratio, force max grew beyond the tolerance over\n"
      "      DIR/<name>/metrics.json. Prints a table; --junit writes a JUnit XML report. Outputs go to\n"
-     "      --out (default runs/test/<name>/). Exit 0 when every case passed, else the worst case's.\n",
+     "      --out (default runs/test/<name>/). Exit 0 when every case passed, else the worst case's.\n"
+     "      A case whose timeseries.csv would exceed about 2 GB is bad input before it runs, unless\n"
+     "      --max-csv-bytes N allows it (as for run).\n",
      testCommand,
-     {{}, {"--jobs", "--junit", "--baseline", "--tolerance", "--out", "--model-dir"}, {}, {"--model-dir"}}},
+     {{}, {"--jobs", "--junit", "--baseline", "--tolerance", "--out", "--max-csv-bytes", "--model-dir"}, {}, {"--model-dir"}}},
     {"baseline",
      "  rcmsim baseline PATH... --out DIR [--jobs N] [--allow-incomplete]\n",
      "      Runs the scenarios and stores their metrics as DIR/<name>/metrics.json for test --baseline,\n"

@@ -188,6 +188,7 @@ int compareCommand(const Args& raw) {
   std::vector<std::string> methods;
   int jobs = 0;
   std::optional<double> max_time;
+  double max_csv_bytes = kDefaultMaxCsvBytes;
   try {
     a = parseCommandArgs("compare", raw);
     if (a.positional.size() != 1) throw UsageError("compare needs exactly one SCENARIO file (see --help)");
@@ -197,6 +198,9 @@ int compareCommand(const Args& raw) {
     if (!a.value("--max-time").empty()) {
       max_time = parseDouble(a.value("--max-time"), "--max-time");
       if (!(*max_time > 0.0)) throw UsageError("--max-time " + a.value("--max-time") + " must be > 0 s");
+    }
+    if (!a.value("--max-csv-bytes").empty()) {
+      max_csv_bytes = static_cast<double>(parsePositiveInt(a.value("--max-csv-bytes"), "--max-csv-bytes"));
     }
     for (const auto& p : a.all("--param")) {
       if (scenario::parseParamOverride(p).key == "control.method") {
@@ -223,6 +227,8 @@ int compareCommand(const Args& raw) {
       runs[i].method = methods[i];
       // the methods share one world: only the controller differs
       runs[i].runner = std::make_unique<run::Runner>(s, a.value("--model-dir"), world);
+      checkCsvBudget(s, max_time ? std::min(*max_time, s.duration) : s.duration,
+                     runs[i].runner->robot().arm.dof, max_csv_bytes);
       if (!world && s.mode == scenario::Mode::kDynamic) world = runs[i].runner->worldModel();
     }
   } catch (const std::exception& e) {

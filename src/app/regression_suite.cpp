@@ -135,6 +135,7 @@ SuiteCase runCase(const std::string& file, const SuiteOptions& opt, const std::s
     c.name = s.name;
     const std::string dir = opt.out_dir + "/" + s.name;
     run::Runner runner(s, model_dir);
+    if (opt.timeseries) checkCsvBudget(s, s.duration, runner.robot().arm.dof, opt.max_csv_bytes);
     fs::create_directories(dir);
     clearOwnedOutputs(dir);
     run::RunOptions ro;

@@ -61,6 +61,9 @@ int testCommand(const Args& raw) {
       if (!(opt.tolerance >= 0.0))
         throw UsageError("--tolerance " + a.value("--tolerance") + " must be >= 0");
     }
+    if (!a.value("--max-csv-bytes").empty()) {
+      opt.max_csv_bytes = static_cast<double>(parsePositiveInt(a.value("--max-csv-bytes"), "--max-csv-bytes"));
+    }
     junit = a.value("--junit");
     // checked before the suite runs: a missing folder or a device fails now, not at the end
     if (!junit.empty()) junit = checkOutputFile(junit, "--junit");

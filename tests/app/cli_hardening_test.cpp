@@ -84,6 +84,24 @@ TEST(CliHardening, ACsvOverItsBudgetIsRefusedBeforeTheRun) {
   EXPECT_NE(small.err.find("over the budget of 0.001 GB"), std::string::npos) << small.err;
   EXPECT_EQ(rcmsim("run '" + kScenarios + "default.yaml' --max-csv-bytes 0 --out '" + (tmp / "z") + "'",
                    tmp).status, 1);
+  // the other commands that write a run's CSV have the same budget: a case of `test`, and each
+  // method of `compare`, before it runs
+  const CommandResult t = rcmsim("test '" + kScenarios + "default.yaml' --max-csv-bytes 1000000 --out '" +
+                                     (tmp / "t") + "'", tmp);
+  EXPECT_EQ(t.status, 2) << t.out << t.err;
+  EXPECT_NE(t.out.find("over the budget of 0.001 GB"), std::string::npos) << t.out;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "t/default/timeseries.csv"));
+  const CommandResult c = rcmsim("compare '" + kScenarios + "default.yaml' --max-csv-bytes 1000000 --out '" +
+                                     (tmp / "c") + "'", tmp);
+  EXPECT_EQ(c.status, 2) << c.out << c.err;
+  EXPECT_NE(c.err.find("over the budget of 0.001 GB"), std::string::npos) << c.err;
+  EXPECT_EQ(lineCount(c.err), 1) << c.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "c"));
+  // and within the budget they run: a short compare writes its CSVs
+  const CommandResult ok = rcmsim("compare '" + kScenarios + "default.yaml' --methods task_priority --max-time 0.05 "
+                                      "--no-plots --max-csv-bytes 1000000 --out '" + (tmp / "k") + "'", tmp);
+  EXPECT_TRUE(ok.status == 0 || ok.status == 4) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(tmp / "k/task_priority/timeseries.csv"));
 }
 
 TEST(CliHardening, AVideoOverItsBudgetIsRefusedBeforeTheRun) {

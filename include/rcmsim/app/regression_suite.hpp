@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "rcmsim/app/scenario_input.hpp"
+
 namespace rcmsim::app {
 
 /// One compared metric of a test case (metrics.json key, unit).
@@ -27,6 +29,9 @@ struct SuiteOptions {
   int jobs{0};                     ///< worker threads; 0: all cores
   std::string model_dir;           ///< empty: run::findModelDir()
   bool timeseries{true};           ///< also write each case's timeseries.csv
+  /// bytes: a case whose timeseries.csv would exceed this is bad input before it runs
+  /// (checkCsvBudget, as `run`)
+  double max_csv_bytes{kDefaultMaxCsvBytes};
   /// polled before each case and by each run: non-zero stops the suite (the running cases end
   /// "interrupted", the others are not run); not owned, may be null
   const std::atomic<int>* stop{nullptr};
