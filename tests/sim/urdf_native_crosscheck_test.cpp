@@ -215,6 +215,7 @@ TEST_P(UrdfNativeCrossCheckTest, GeneratedArmEqualsWhatMujocoCompilesFromTheSame
   double max_pose = 0.0, max_axis = 0.0, max_mass = 0.0, max_com = 0.0, max_I = 0.0, max_qM = 0.0;
   // each model's world inertias against the exact ones of rcmsim's parse (R I_C R^T)
   double max_exact_native = 0.0, max_exact_gen = 0.0;
+  double max_Mii = 0.0;  // jointInertiaDiagonal against the generated model's qM diagonal
   std::vector<mjtNum> Mn(native->nv * native->nv), Mg(gen->nv * gen->nv);
   for (int s = 0; s < kConfigurations; ++s) {
     mj_resetData(native.get(), dn.get());
@@ -266,6 +267,17 @@ TEST_P(UrdfNativeCrossCheckTest, GeneratedArmEqualsWhatMujocoCompilesFromTheSame
     // the arm's block, where rcmsim's weld is the same rigid body)
     mj_fullM(native.get(), Mn.data(), dn->qM);
     mj_fullM(gen.get(), Mg.data(), dg->qM);
+    // the servo gains' M_ii (docs/robots.md: kv = bandwidth (M_ii + armature)) is MuJoCo's own
+    // joint-space inertia diagonal of the arm (armature 0 here)
+    {
+      control::JointVector q(n);
+      for (int i = 0; i < n; ++i) q[i] = dg->qpos[gen->jnt_qposadr[jg[i]]];
+      const std::vector<double> M = description::jointInertiaDiagonal(desc, q);
+      for (int i = 0; i < n; ++i) {
+        const int v = gen->jnt_dofadr[jg[i]];
+        max_Mii = std::max(max_Mii, std::abs(M[i] - Mg[v * gen->nv + v]));
+      }
+    }
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < n; ++k) {
         const int ni = native->jnt_dofadr[jn[i]], nk = native->jnt_dofadr[jn[k]];
@@ -289,6 +301,8 @@ TEST_P(UrdfNativeCrossCheckTest, GeneratedArmEqualsWhatMujocoCompilesFromTheSame
   EXPECT_LE(max_I, native_tol);
   EXPECT_LE(max_qM, native_tol);
   EXPECT_LE(max_exact_gen, kInertiaTol) << "rcmsim's compiled inertia is not the URDF's";
+  std::printf("  %s: servo-gain M_ii against MuJoCo's qM diagonal: %.3g kg m^2\n", c.name.c_str(), max_Mii);
+  EXPECT_LE(max_Mii, kInertiaTol);
   if (!c.native_eig3) {
     EXPECT_LE(max_exact_native, kInertiaTol);
   }
