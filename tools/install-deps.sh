@@ -6,7 +6,8 @@
 # --tests adds what only the test suite uses: Debian's chromium, which renders report.html
 #   headless in report_page_test; slurm-wlm, munge and parallel, for the cluster tests that run
 #   docs/sweeps.md's recipes (each test is skipped, saying so, without its packages);
-#   python3-pytest and python3-matplotlib, for the Python package's tests and examples.
+#   python3-pytest and python3-matplotlib, for the Python package's tests and examples; procps
+#   (ps, pgrep), with which a hardening test finds ffmpeg's process group.
 # pybind11-dev, python3-dev and python3-numpy build the Python package (docs/python.md).
 set -eu
 
@@ -17,7 +18,7 @@ pybind11-dev python3-dev python3-numpy"
 for arg in "$@"; do
   case "$arg" in
     --fuzz) PACKAGES="$PACKAGES clang libclang-rt-14-dev" ;;
-    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel python3-pytest python3-matplotlib" ;;
+    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel python3-pytest python3-matplotlib procps" ;;
     *) echo "install-deps: unknown option $arg (expected --fuzz or --tests)" >&2; exit 1 ;;
   esac
 done

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,42 @@ TEST(CliHardening, ADeviceStreamIsNotReadAsAPathOrAScenario) {
   const CommandResult b = rcmsim("validate /dev/zero", tmp);
   EXPECT_EQ(b.status, 2);
   EXPECT_NE(b.err.find("/dev/zero: cannot read the scenario file: it is a device"), std::string::npos) << b.err;
+}
+
+// docs/hardening.md: a pipe or a folder is refused as an input too, by every reader (the
+// scenario, its path CSV, its URDF), in one line naming it, without blocking on the pipe
+TEST(CliHardening, APipeOrAFolderIsRefusedAsAnInputWithoutBlocking) {
+  ScratchDir tmp("hard_pipe");
+  const std::string fifo = tmp / "fifo";
+  ASSERT_EQ(runShell("mkfifo '" + fifo + "'", tmp).status, 0);
+  std::filesystem::create_directories(tmp / "folder.csv");
+  struct Case {
+    std::string yaml, expected;
+  };
+  const std::vector<Case> cases = {
+      {"path:\n  type: csv\n  file: '" + fifo + "'\n", "path.file: '" + fifo + "' is a device, pipe or socket"},
+      {"path:\n  type: csv\n  file: folder.csv\n", "is a folder, not a file"},
+      {"robot:\n  urdf: '" + fifo + "'\npath:\n  points: [[0, 0, 0], [0, 0, -0.01]]\n", "is a device, pipe or socket"},
+      {"robot:\n  urdf: /dev/zero\npath:\n  points: [[0, 0, 0], [0, 0, -0.01]]\n", "is a device, pipe or socket"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.yaml);
+    const std::string yaml = tmp / ("in" + std::to_string(k++) + ".yaml");
+    writeText(yaml, "name: t\n" + c.yaml);
+    // `timeout` turns a read that blocks on the pipe into a failure instead of a hung test
+    const CommandResult r = runShell("timeout 20 '" + std::string(RCMSIM_BINARY) + "' validate '" + yaml + "'", tmp);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  }
+  // the scenario itself
+  const CommandResult p = runShell("timeout 20 '" + std::string(RCMSIM_BINARY) + "' validate '" + fifo + "'", tmp);
+  EXPECT_EQ(p.status, 2) << p.err;
+  EXPECT_EQ(lineCount(p.err), 1) << p.err;
+  const CommandResult d = rcmsim("validate '" + (tmp / "folder.csv") + "'", tmp);
+  EXPECT_EQ(d.status, 2) << d.err;
+  EXPECT_NE(d.err.find("is a folder, not a file"), std::string::npos) << d.err;
 }
 
 TEST(CliHardening, AFileOverTheInputCapIsRefusedBeforeItIsRead) {
@@ -177,6 +214,33 @@ TEST(CliHardening, SigtermEndsTheRunWithItsOutputsClosedAndExit143) {
   ScratchDir tmp("hard_sigterm");
   const CommandResult r = runAndSignal("TERM", tmp);
   EXPECT_EQ(r.status, 143) << r.err;
+  expectInterruptedRun(tmp);
+}
+
+// docs/hardening.md: ffmpeg runs in a process group of its own, so that a Ctrl-C at the terminal
+// (SIGINT to rcmsim's whole group) reaches rcmsim alone, which then closes the video itself.
+// rcmsim runs under setsid here, as a group leader, and the signal goes to its group (dash's
+// kill needs -s for a group).
+TEST(CliHardening, ACtrlCToTheWholeGroupLeavesFfmpegToRcmsimAndThePlayableVideo) {
+  ScratchDir tmp("hard_pgroup");
+  const std::string csv_tmp = tmp / "o/timeseries.csv.tmp";
+  const CommandResult r = runShell(
+      "{ setsid '" + std::string(RCMSIM_BINARY) + "' run '" + kScenarios +
+          "default.yaml' --video --quiet --param duration=300 --param control.v_tissue=0.0002 "
+          "--param 'expect={}' --out '" + (tmp / "o") + "' & pid=$!; i=0; while [ ! -s '" + csv_tmp +
+          "' ] && [ $i -lt 300 ]; do sleep 0.1; i=$((i+1)); done; sleep 0.5; "
+          "child=$(pgrep -P $pid ffmpeg); echo \"pgids $(ps -o pgid= -p $pid | tr -d ' ') "
+          "$(ps -o pgid= -p $child | tr -d ' ')\" >&2; kill -s INT -- -$pid; wait $pid; }",
+      tmp);
+  EXPECT_EQ(r.status, 130) << r.err;
+  const std::size_t at = r.err.find("pgids ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  std::istringstream ids(r.err.substr(at + 6));
+  std::string rcmsim_group, ffmpeg_group;
+  ids >> rcmsim_group >> ffmpeg_group;
+  EXPECT_FALSE(rcmsim_group.empty());
+  EXPECT_FALSE(ffmpeg_group.empty()) << "no ffmpeg child found: " << r.err;
+  EXPECT_NE(rcmsim_group, ffmpeg_group);
   expectInterruptedRun(tmp);
 }
 
