@@ -187,6 +187,46 @@ TEST(CliSuite, TheExitIsBadInputOverAbortOverAMissedExpectInAnyOrder) {
   EXPECT_EQ(first_bad.status, 2) << first_bad.out << first_bad.err;
 }
 
+// docs/regression-tests.md: a baseline folder that does not exist and two scenarios of one
+// name are bad input before anything runs; another version of the scenario file is compared,
+// with a warning naming it; a name that differs is bad input
+TEST(CliSuite, MissingBaselinesDuplicateNamesAndOtherVersionsAreNamed) {
+  ScratchDir tmp("suite_names");
+  const std::string suite = copyScenario(tmp, "suite", "");
+  const CommandResult nobase = rcmsim("test '" + suite + "' --baseline '" + (tmp / "nowhere") + "' --out '" +
+                                          (tmp / "o1") + "'", tmp);
+  EXPECT_EQ(nobase.status, 2) << nobase.err;
+  EXPECT_NE(nobase.err.find("nowhere: no such folder"), std::string::npos) << nobase.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "o1/paper_replication"));
+  // the same name twice
+  std::filesystem::create_directories(tmp / "twice");
+  const std::string text = readFile(suite + "/paper_replication.yaml");
+  writeText(tmp / "twice/a.yaml", text);
+  writeText(tmp / "twice/b.yaml", text);
+  const CommandResult twice = rcmsim("test '" + (tmp / "twice") + "' --out '" + (tmp / "o2") + "'", tmp);
+  EXPECT_EQ(twice.status, 2) << twice.err;
+  EXPECT_NE(twice.err.find("each scenario of a suite needs its own name"), std::string::npos) << twice.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "o2/paper_replication"));
+  // another version of the file: a warning with both hashes, and the comparison as usual
+  ASSERT_EQ(rcmsim("baseline '" + suite + "' --out '" + (tmp / "base") + "'", tmp).status, 0);
+  writeText(suite + "/paper_replication.yaml", text + "# an edit\n");
+  const CommandResult edited = rcmsim("test '" + suite + "' --baseline '" + (tmp / "base") + "' --out '" +
+                                          (tmp / "o3") + "'", tmp);
+  EXPECT_EQ(edited.status, 0) << edited.out << edited.err;
+  EXPECT_NE(edited.err.find("warning: " + suite + "/paper_replication.yaml: the baseline was made from another "
+                                             "version of it (file hash "),
+            std::string::npos)
+      << edited.err;
+  // the scenario renamed: its baseline is not found under the new name
+  std::string renamed = text;
+  renamed.replace(renamed.find("name: paper_replication"), 23, "name: renamed_case");
+  writeText(suite + "/paper_replication.yaml", renamed);
+  const CommandResult other = rcmsim("test '" + suite + "' --baseline '" + (tmp / "base") + "' --out '" +
+                                         (tmp / "o4") + "'", tmp);
+  EXPECT_EQ(other.status, 4) << other.out << other.err;
+  EXPECT_NE(other.out.find("no baseline: "), std::string::npos) << other.out;
+}
+
 // a baseline is a contract: it holds what it compares, and says what it was made from
 TEST(CliSuite, ABaselineWithNothingToCompareOrOfAnotherScenarioIsBadInput) {
   namespace fs = std::filesystem;
