@@ -7,6 +7,7 @@ add_subdirectory(render)
 add_subdirectory(plot)
 add_subdirectory(cluster)
 add_subdirectory(app)
+add_subdirectory(cli)
 add_subdirectory(install)
 
 # the benchmark tables in docs/*.md (tools/bench_figures.py --write regenerates them; timings

@@ -95,7 +95,7 @@ const CommandSpec kCommands[] = {
     {"test",
      "  rcmsim test PATH... [--baseline DIR] [--tolerance 0.1] [--junit FILE.xml] [--out DIR]\n"
      "                      [--jobs N] [--max-csv-bytes N]\n",
-     "      Runs every scenario under the files or folders (*.yaml) as a regression suite: a case\n"
+     "      Runs the files, and every scenario in the folders (*.yaml, *.yml), as a suite: a case\n"
      "      passes when its run completes, meets its `expect` and, with --baseline, none of RCM\n"
      "      max/RMS, path RMS, RCM drift slope/ratio, force max grew beyond the tolerance over\n"
      "      DIR/<name>/metrics.json. Prints a table; --junit writes a JUnit XML report. Outputs go to\n"

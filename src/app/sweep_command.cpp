@@ -11,6 +11,7 @@
 #include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/sweep_grid.hpp"
+#include "rcmsim/scenario/param_override.hpp"
 #include "rcmsim/app/sweep_plot.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
 #include "rcmsim/app/sweep_runner.hpp"
@@ -78,6 +79,20 @@ int sweepCommand(const Args& raw) {
         opt.shard_count = n;
       }
       (void)SweepGrid(axes);
+      // a key is either an axis or fixed, not both
+      for (const std::string& f : opt.fixed) {
+        std::string key;
+        try {
+          key = scenario::parseParamOverride(f).key;
+        } catch (const std::exception&) {
+          continue;  // a malformed --set is reported by the loader below, as for run
+        }
+        for (const SweepAxis& ax : axes) {
+          if (ax.key == key) {
+            throw std::invalid_argument("--set " + key + ": the key is also a --param axis; give it one way");
+          }
+        }
+      }
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

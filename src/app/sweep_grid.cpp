@@ -65,6 +65,10 @@ SweepAxis parseSweepAxis(const std::string& kv) {
     if (n == 1 && a != b) {
       throw std::invalid_argument("--param " + axis.key + ": N = 1 needs START == STOP");
     }
+    if (n > 1 && a == b) {
+      throw std::invalid_argument("--param " + axis.key + ": START == STOP gives one value " + std::to_string(n) +
+                                  " times; use N = 1");
+    }
     for (long i = 0; i < n; ++i) {
       double v;
       if (i == 0) {
@@ -81,6 +85,18 @@ SweepAxis parseSweepAxis(const std::string& kv) {
   } else if (parts.size() == 1) {
     for (const auto& item : split(spec, ',')) {
       if (item.empty()) throw std::invalid_argument("--param " + axis.key + ": empty item in list '" + spec + "'");
+      // the same value twice would run the same point twice: refused, as numbers ("1" and
+      // "1.0") or as text
+      for (const std::string& prev : axis.values) {
+        char* e1 = nullptr;
+        char* e2 = nullptr;
+        const double x = std::strtod(prev.c_str(), &e1), y = std::strtod(item.c_str(), &e2);
+        const bool numbers = e1 != prev.c_str() && *e1 == '\0' && e2 != item.c_str() && *e2 == '\0';
+        if (numbers ? x == y : prev == item) {
+          throw std::invalid_argument("--param " + axis.key + ": the value '" + item + "' is listed twice in '" +
+                                      spec + "'");
+        }
+      }
       axis.values.push_back(item);
     }
   } else {
