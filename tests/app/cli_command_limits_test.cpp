@@ -103,6 +103,30 @@ TEST(CommandLimits, SharpCornersRunIsAdmissibleByFiniteDifferences) {
   EXPECT_EQ(jsonNumber(json, "insertion.path_progress"), 1.0);
 }
 
+// the safety net, when it acts, is counted per step in the CSV's `limited` column and in
+// command.limited_steps, and what it lets through is still admissible (1 urad of joint noise
+// makes it act on default.yaml: docs/disturbances.md)
+TEST(CommandLimits, ASafetyNetThatActsIsCountedInTheCsvAndTheMetricsAndStaysAdmissible) {
+  ScratchDir tmp("limits_net");
+  const std::string out = tmp / "out";
+  const CommandResult r = runShipped(
+      "default.yaml", "--quiet --no-plots --max-time 14 --param sensing.joint_noise_std=1e-6 --param 'expect={}'", out,
+      tmp);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const Recorded rec = readCommands(out + "/timeseries.csv");
+  long long limited = 0;
+  for (int x : rec.limited) limited += x;
+  const std::string json = readFile(out + "/metrics.json");
+  std::printf("default.yaml, 1 urad joint noise, 14 s: the net acted on %lld steps\n", limited);
+  EXPECT_GT(limited, 0);
+  EXPECT_EQ(static_cast<double>(limited), jsonNumber(json, "command.limited_steps"));
+  const std::array<double, 3> m = ratios(rec, 0.001);
+  EXPECT_LE(m[0], 1.0);
+  EXPECT_LE(m[1], 1.0);
+  EXPECT_LE(m[2], 1.0);
+  EXPECT_NE(json.find("\"admissible\": true"), std::string::npos);
+}
+
 TEST(CommandLimits, ReportModeMeasuresTheUnlimitedCommand) {
   ScratchDir tmp("limits_report");
   const std::string out = tmp / "out";
@@ -131,6 +155,8 @@ TEST(CommandLimits, WatchdogStopBringsTheArmToRestWithinTheLimits) {
   ASSERT_EQ(r.status, 3) << r.out << r.err;
   const std::string json = readFile(out + "/metrics.json");
   EXPECT_GT(jsonNumber(json, "command.stop_steps"), 0.0);
+  // docs/command-limits.md: a controlled stop of at most 2 s (2000 periods of 1 ms)
+  EXPECT_LE(jsonNumber(json, "command.stop_steps"), 2000.0);
   const Recorded rec = readCommands(out + "/timeseries.csv");
   const std::array<double, 3> m = ratios(rec, 0.001);
   EXPECT_LE(m[1], 1.0);

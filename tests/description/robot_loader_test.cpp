@@ -6,7 +6,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "rcmsim/control/kinematics.hpp"
@@ -152,6 +154,48 @@ TEST(RobotLoader, ABranchingTreeNeedsTipLinkAndKeepsItsFingersWelded) {
   EXPECT_TRUE(anyWarning(d.warnings, "(prismatic) is off the chain"));
 }
 
+// docs/robots.md: a moving body without mass gets the stand-in 0.01 kg and 1e-5 kg m^2, and a
+// tensor that is not physical is raised to the nearest one MuJoCo accepts, with a warning
+TEST(RobotLoader, StandInMassesAndNonPhysicalTensorsAreWhatTheDocsSay) {
+  const RobotDescription d = load("awkward_inertia.urdf");
+  ArmMjcfOptions o;
+  o.q_servo = control::JointVector::Zero(7);
+  const ArmMjcf m = generateArmMjcf(d, o);
+  // link4 (mass 0) and link6 (no <inertial>): the stand-in, isotropic, so written as it is
+  for (const char* link : {"link4", "link6"}) {
+    const std::size_t at = m.bodies.find("<body name=\"" + std::string(link) + "\"");
+    ASSERT_NE(at, std::string::npos) << link;
+    const std::size_t in = m.bodies.find("<inertial ", at);
+    const std::string line = m.bodies.substr(in, m.bodies.find('\n', in) - in);
+    EXPECT_NE(line.find("mass=\"0.01\""), std::string::npos) << line;
+    EXPECT_NE(line.find("fullinertia=\"1.0000000000000001e-05 1.0000000000000001e-05 1.0000000000000001e-05 0 0 0\""),
+              std::string::npos)
+        << line;
+  }
+  // link1 of awkward_order given ixx = 1 > iyy + izz = 0.2 kg m^2
+  std::ifstream in(kFixtures + "awkward_order.urdf");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string tensor = "ixx=\"0.00308333\" ixy=\"0\" ixz=\"0\" iyy=\"0.00308333\" iyz=\"0\" izz=\"0.002\"";
+  ASSERT_NE(text.find(tensor), std::string::npos);
+  text.replace(text.find(tensor), tensor.size(), "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"");
+  RobotSource src;
+  src.urdf_path = "raised.urdf";
+  src.tip_link = "tool0";
+  const RobotDescription r = loadRobotDescriptionFromString(text, src);
+  const ArmMjcf rm = generateArmMjcf(r, o);
+  EXPECT_TRUE(anyWarning(rm.warnings, "raised.urdf: warning: the inertia of link 'link1' is not physical")) << rm.warnings.size();
+  // what is written satisfies MuJoCo's triangle rule: the largest moment equals the sum of the others
+  const std::size_t b = rm.bodies.find("<body name=\"link1\"");
+  const std::size_t f = rm.bodies.find("fullinertia=\"", b) + 13;
+  std::istringstream moments(rm.bodies.substr(f, rm.bodies.find('"', f) - f));
+  double a1 = 0, a2 = 0, a3 = 0;
+  moments >> a1 >> a2 >> a3;
+  EXPECT_DOUBLE_EQ(a1, a2 + a3) << a1 << " " << a2 << " " << a3;
+  EXPECT_DOUBLE_EQ(a2, 0.1);
+}
+
 struct BadUrdf {
   const char* file;
   const char* element;  // what the message must name besides the file
@@ -180,7 +224,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadUrdf{"bad_prismatic.urdf", "joint 'joint4' is prismatic"},
                       BadUrdf{"bad_cycle.urdf", "link 'link3' is the child of two joints"},
                       BadUrdf{"bad_nan.urdf", "(a non-finite number in joint 'joint4')"},
-                      BadUrdf{"bad_not_xml.urdf", "not a valid URDF"}),
+                      BadUrdf{"bad_not_xml.urdf", "not a valid URDF"},
+                      BadUrdf{"bad_inf.urdf", "(a non-finite number in joint 'joint2')"},
+                      BadUrdf{"bad_zero_velocity.urdf", "joint 'joint5': <limit velocity> must be > 0 rad/s"},
+                      BadUrdf{"bad_eight_joints.urdf", "has more than 7 moving joints (at joint 'joint8')"},
+                      BadUrdf{"bad_floating.urdf", "joint 'joint4' is floating"}),
     [](const ::testing::TestParamInfo<BadUrdf>& info) {
       std::string n = info.param.file;
       return n.substr(0, n.find('.'));
