@@ -59,6 +59,18 @@ def test_out_writes_the_command_lines_folder(tmp_path):
         rcmsim.run(scenario_path("default"), max_time=-1)
 
 
+def test_out_has_the_command_lines_csv_budget(tmp_path):
+    # docs/hardening.md: run(out=) checks the CSV budget before the run, as `rcmsim run` does;
+    # default.yaml's CSV is about 15 MB
+    with pytest.raises(rcmsim.ScenarioError) as e:
+        rcmsim.run(scenario_path("default"), out=tmp_path / "small", max_csv_bytes=1e6)
+    assert "output.log_every" in str(e.value) and "over the budget of 0.001 GB" in str(e.value)
+    assert not (tmp_path / "small").exists()
+    # without out= nothing is written, so there is no CSV to budget
+    r = rcmsim.run(scenario_path("default"), max_time=0.01, max_csv_bytes=1e6)
+    assert r.exit_code in (0, 4)
+
+
 def test_an_abort_is_a_result_and_raise_on_abort_raises(tmp_path):
     s = rcmsim.load_scenario(scenario_path("default"), {"watchdog.rcm_error_limit": 1e-7})
     r = rcmsim.run(s)
