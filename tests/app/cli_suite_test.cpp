@@ -333,6 +333,19 @@ expect: {rcm_drift_slope_max: 1.0e-6}
   EXPECT_NE(slow.err.find("rcm_drift_slope_max: measured"), std::string::npos) << slow.err;
   EXPECT_GT(jsonNumber(readFile(tmp / "b/metrics.json"), "insertion.rcm_drift.slope_m_per_s"),
             1e-6);
+  // the ratio expect too: a bound below the slow run's measured ratio fails it, naming the key,
+  // and one above passes
+  const double ratio = jsonNumber(readFile(tmp / "b/metrics.json"), "insertion.rcm_drift.end_over_start");
+  ASSERT_GT(ratio, 0.0);
+  const auto withRatio = [&](double bound, const std::string& out) {
+    return rcmsim("run '" + (tmp / "drift.yaml") + "' --quiet --no-plots --param control.lambda=0.5 --param "
+                  "'expect={rcm_drift_ratio_max: " + std::to_string(bound) + "}' --out '" + (tmp / out) + "'",
+                  tmp);
+  };
+  const CommandResult below = withRatio(0.9 * ratio, "c");
+  EXPECT_EQ(below.status, 4) << below.err;
+  EXPECT_NE(below.err.find("rcm_drift_ratio_max: measured"), std::string::npos) << below.err;
+  EXPECT_EQ(withRatio(1.1 * ratio, "d").status, 0);
 }
 
 }  // namespace
