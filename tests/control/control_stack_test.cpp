@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "closed_loop_support.hpp"
+#include "rcmsim/control/kinematics.hpp"
 
 namespace rcmsim::control {
 namespace {
@@ -374,6 +375,27 @@ TEST_F(EnforcedLimitsTest, AHoldBrakesWithinTheLimits) {
 }
 
 // ---- guards: each a documented status and finite, zero or reduced outputs
+
+// docs/disturbances.md: a moving incision estimate adds its velocity to the whole tool, the
+// flange twist's linear part R_EW v_WR, and nothing to the angular part
+TEST_F(ControlStackTest, AMovingIncisionEstimateAddsItsVelocityToTheTwist) {
+  cfg.limit_mode = LimitMode::Report;  // no speed scaling between the two
+  const Eigen::Vector3d v_WR(1e-3, -2e-3, 5e-4);
+  ControlStack still(arm, tool, shortPath(p_WR), p_WR, cfg);
+  ControlStack moving(arm, tool, shortPath(p_WR), p_WR, cfg);
+  still.setIncisionEstimate(p_WR, Eigen::Vector3d::Zero());
+  moving.setIncisionEstimate(p_WR, v_WR);
+  ControlStepResult a, b;
+  still.step(test::defaultQ(), a);
+  moving.step(test::defaultQ(), b);
+  KinematicsData kin;
+  forwardKinematics(arm, test::defaultQ(), kin);
+  const Eigen::Vector3d expected = kin.X_WF.linear().transpose() * v_WR;
+  const Twist d = b.twist_E - a.twist_E;
+  EXPECT_LT((d.head<3>() - expected).norm(), 1e-15) << d.transpose();
+  EXPECT_LT(d.tail<3>().norm(), 1e-15);
+  EXPECT_GT(expected.norm(), 1e-3);
+}
 
 TEST_F(ControlStackTest, NonFiniteJointsHold) {
   ControlStack stack(arm, tool, shortPath(p_WR), p_WR, cfg);

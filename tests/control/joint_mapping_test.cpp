@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "control_test_support.hpp"
 #include "rcmsim/control/insertion_task.hpp"
 #include "rcmsim/control/kinematics.hpp"
@@ -95,6 +97,33 @@ TEST_F(JointMappingTest, SelfMotionPullsTowardsMidRangeWithoutChangingTheTwist) 
   // the self-motion reduces the distance to mid-range (first order)
   const JointVector mid = 0.5 * (arm.lowerLimits() + arm.upperLimits());
   EXPECT_LT((q - mid).dot(qd1), 0.0);
+}
+
+// docs/robots.md: the joint-limit avoidance leaves a continuous joint alone (it has no
+// mid-range). With a zero Jacobian the whole joint space is the null space, so the command is
+// the pull itself: -gain (q - mid) on a limited joint, 0 on a continuous one.
+TEST_F(JointMappingTest, TheMidRangePullLeavesContinuousJointsAlone) {
+  ArmModel mixed = arm;
+  for (int i : {2, 6}) {
+    mixed.joints[i].q_min = -std::numeric_limits<double>::infinity();
+    mixed.joints[i].q_max = std::numeric_limits<double>::infinity();
+    mixed.joints[i].continuous = true;
+    ASSERT_FALSE(mixed.joints[i].limited());
+  }
+  JointMappingSettings with;
+  with.joint_limit_gain = 0.5;
+  JointVector qd;
+  JointMapping::map(mixed, ArmJacobian::Zero(6, kTestArmDof), Twist::Zero(), q, with, qd);
+  ASSERT_TRUE(qd.allFinite());
+  for (int i = 0; i < kTestArmDof; ++i) {
+    const RevoluteJoint& j = mixed.joints[i];
+    if (j.limited()) {
+      EXPECT_NEAR(qd[i], -0.5 * (q[i] - 0.5 * (j.q_min + j.q_max)), 1e-12) << "joint " << i;
+    } else {
+      EXPECT_EQ(qd[i], 0.0) << "continuous joint " << i;
+    }
+  }
+  EXPECT_GT(qd.norm(), 1e-3);  // the limited joints are pulled
 }
 
 TEST_F(JointMappingTest, UniformScalingKeepsTheShaftFromSlidingAtR) {
