@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -110,6 +112,65 @@ TEST_F(DynamicPlantTest, TracksAJointVelocityCommand) {
                 joint + 1, worst, worst_other);
     EXPECT_LT(worst, 0.05 * 0.4) << "joint" << joint + 1;
     EXPECT_LT(worst_other, 0.05 * 0.4) << "joint" << joint + 1;
+  }
+}
+
+// docs/robots.md: each velocity servo follows its command as a first-order lag of time constant
+// 1/omega (omega = 2000 rad/s by default: 0.5 ms); the arm's inertia couples the joints, so a
+// step of one joint's command (the others held at 0) follows x(t) = (I - exp(-M^-1 K t)) u,
+// K = diag(kv). The simulated response is checked against that linear model, computed here from
+// MuJoCo's qM and the actuators' kv, and against the documented figures. The step is small
+// enough (0.01 rad/s) that no servo reaches its effort limit (kv u < effort); a larger one is
+// torque-limited and slower, as on a real arm.
+TEST_F(DynamicPlantTest, AServoFollowsAStepAsTheCoupledFirstOrderLagOfItsBandwidth) {
+  WorldConfig cfg;
+  cfg.timestep = 1e-5;
+  const MjModelShared m = loadShared(cfg);
+  const double dt = 1e-5, u = 0.01;  // s, rad/s
+  // the linear model at the start configuration: S = K^1/2 M^-1 K^1/2 is symmetric, and
+  // exp(-M^-1 K t) = K^-1/2 V exp(-L t) V^T K^1/2
+  DynamicPlant probe(m, dt);
+  probe.reset();
+  mj_forward(m.get(), probe.data());
+  std::vector<mjtNum> M(m->nv * m->nv);
+  mj_fullM(m.get(), M.data(), probe.data()->qM);
+  const int n = kTestArmDof;
+  Eigen::MatrixXd Ma(n, n);
+  Eigen::VectorXd k(n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) Ma(i, j) = M[probe.layout().arm_dof[i] * m->nv + probe.layout().arm_dof[j]];
+    k[i] = m->actuator_gainprm[mjNGAIN * probe.layout().arm_act[i]] + m->dof_damping[probe.layout().arm_dof[i]];
+  }
+  const Eigen::VectorXd ks = k.cwiseSqrt();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(ks.asDiagonal() * Ma.inverse() * ks.asDiagonal());
+  const auto linear = [&](int j, double t) {
+    const Eigen::VectorXd e = (-eig.eigenvalues() * t).array().exp();
+    const Eigen::MatrixXd E = ks.cwiseInverse().asDiagonal() * eig.eigenvectors() * e.asDiagonal() *
+                              eig.eigenvectors().transpose() * ks.asDiagonal();
+    return 1.0 - E(j, j);
+  };
+  for (int joint = 0; joint < n; ++joint) {
+    DynamicPlant with(m, dt), without(m, dt);  // without: the reference (no step) to subtract
+    with.reset();
+    without.reset();
+    JointVector cmd = JointVector::Zero(n);
+    cmd[joint] = u;
+    double t63 = -1.0, r1ms = 0.0, worst = 0.0;
+    for (int s = 1; s <= 300; ++s) {  // 3 ms
+      ASSERT_EQ(with.step(cmd), StepStatus::kOk);
+      ASSERT_EQ(without.step(JointVector::Zero(n)), StepStatus::kOk);
+      const double r = (with.qd()[joint] - without.qd()[joint]) / u;
+      if (t63 < 0.0 && r >= 1.0 - std::exp(-1.0)) t63 = s * dt;
+      if (s == 100) r1ms = r;
+      worst = std::max(worst, std::abs(r - linear(joint, s * dt)));
+    }
+    std::printf("  joint%d: 63 %% of the step after %.2f ms, %.1f %% after 1 ms; largest difference "
+                "from the linear model %.3g of the step\n",
+                joint + 1, t63 * 1e3, 100.0 * r1ms, worst);
+    EXPECT_LT(worst, 0.02) << "joint" << joint + 1;  // implicit Euler at 10 us against the exact lag
+    EXPECT_GT(t63, 0.25e-3) << "joint" << joint + 1;
+    EXPECT_LE(t63, 0.55e-3) << "joint" << joint + 1;  // 1/omega, with the tool's 3 %
+    EXPECT_GT(r1ms, 0.8) << "joint" << joint + 1;
   }
 }
 
