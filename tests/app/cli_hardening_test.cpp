@@ -168,6 +168,9 @@ TEST(CliHardening, AnEncoderThatDiesEndsTheRunAtOnceWithExitThree) {
   EXPECT_NE(m.find("\"completed\": false"), std::string::npos) << m;
   // at once: 2 MB of frames is a few frames, not the 23 s of the run
   EXPECT_LT(jsonNumber(m, "sim_time_s"), 2.0) << m;
+  // and metrics.json says why (docs/hardening.md)
+  EXPECT_NE(m.find("\"abort_reason\": \"output failed: "), std::string::npos) << m;
+  EXPECT_NE(m.find("ffmpeg"), std::string::npos) << m;
 }
 
 // a long run (300 s of slow insertion), signalled once its CSV has rows (the writer thread
@@ -185,6 +188,10 @@ CommandResult runAndSignal(const std::string& signal, const ScratchDir& tmp) {
 
 void expectInterruptedRun(const ScratchDir& tmp) {
   const std::string m = readFile(tmp / "o/metrics.json");
+  // docs/hardening.md: the figures of the run up to the interrupt are drawn
+  for (const char* f : {"errors.png", "path.png", "force.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp / (std::string("o/") + f))) << f;
+  }
   EXPECT_NE(m.find("\"completed\": false"), std::string::npos) << m;
   EXPECT_NE(m.find("\"abort_reason\": \"interrupted\""), std::string::npos) << m;
   const double t = jsonNumber(m, "sim_time_s");

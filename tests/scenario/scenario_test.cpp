@@ -164,3 +164,26 @@ TEST(ScenarioToolModel, CarriesLengthAndRadius) {
 
 }  // namespace
 }  // namespace rcmsim::scenario
+
+namespace rcmsim::scenario {
+namespace {
+
+// docs/robots.md: robot.base_pose and tool.mount take rpy as URDF does, R = Rz(yaw) Ry(pitch)
+// Rx(roll), fixed axes; written out here with explicit matrices, not with the same Eigen call
+TEST(PoseConfig, RpyIsRollPitchYawAboutFixedAxesAsInUrdf) {
+  PoseConfig p;
+  p.xyz = Eigen::Vector3d(0.1, -0.2, 0.3);
+  p.rpy = Eigen::Vector3d(0.3, 0.2, 0.1);
+  const double r = 0.3, pi = 0.2, y = 0.1;
+  Eigen::Matrix3d Rx, Ry, Rz;
+  Rx << 1, 0, 0, 0, std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r);
+  Ry << std::cos(pi), 0, std::sin(pi), 0, 1, 0, -std::sin(pi), 0, std::cos(pi);
+  Rz << std::cos(y), -std::sin(y), 0, std::sin(y), std::cos(y), 0, 0, 0, 1;
+  const Eigen::Isometry3d X = p.isometry();
+  EXPECT_LT((X.linear() - Rz * Ry * Rx).norm(), 1e-15);
+  EXPECT_GT((X.linear() - Rx * Ry * Rz).norm(), 1e-3);  // the other order is another rotation
+  EXPECT_EQ(X.translation(), p.xyz);
+}
+
+}  // namespace
+}  // namespace rcmsim::scenario
