@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace rcmsim::render::test {
@@ -74,12 +76,27 @@ inline std::vector<Eigen::Vector3d> testPath(int n = 200) {
   return pts;
 }
 
-// a fresh, empty temporary directory
+// the temporary directories a test binary made, removed when it exits (they hold videos of
+// several MB; left behind, every test run added them to /tmp)
+struct TempDirs {
+  std::vector<std::string> made;
+  ~TempDirs() {
+    for (const std::string& d : made) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+};
+
+// a fresh, empty temporary directory, removed at the end of the test binary
 inline std::string makeTempDir() {
+  static TempDirs dirs;
   char tmpl[] = "/tmp/rcmsim_render_test_XXXXXX";
   const char* dir = mkdtemp(tmpl);
   EXPECT_NE(dir, nullptr);
-  return dir ? dir : "/tmp";
+  if (dir == nullptr) return "/tmp";
+  dirs.made.emplace_back(dir);
+  return dir;
 }
 
 // stdout of a shell command
