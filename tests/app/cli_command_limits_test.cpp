@@ -101,6 +101,17 @@ TEST(CommandLimits, SharpCornersRunIsAdmissibleByFiniteDifferences) {
   EXPECT_EQ(static_cast<double>(limited), jsonNumber(json, "command.limited_steps"));
   // the path was followed to its end
   EXPECT_EQ(jsonNumber(json, "insertion.path_progress"), 1.0);
+  // docs/command-limits.md: the settle steps after the path's end are recorded as phase 2 (the
+  // CSV's last rows, one a step here), and are not insertion samples. The CSV's phase is the one
+  // after each step's switch, so the step that reaches the path's end (the insertion's last
+  // sample) reads 2 already: one more trailing row than settle steps.
+  const double settle = jsonNumber(json, "command.settle_steps");
+  EXPECT_GT(settle, 0.0);
+  int trailing = 0, insertion = 0;
+  for (std::size_t k = rec.phase.size(); k-- > 0 && rec.phase[k] == 2;) ++trailing;
+  for (int p : rec.phase) insertion += p == 1;
+  EXPECT_EQ(static_cast<double>(trailing), settle + 1.0);
+  EXPECT_EQ(static_cast<double>(insertion) + 1.0, jsonNumber(json, "insertion.samples"));
 }
 
 // the safety net, when it acts, is counted per step in the CSV's `limited` column and in
