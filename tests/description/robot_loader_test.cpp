@@ -141,6 +141,34 @@ TEST(RobotLoader, PackagePathAndRosPackagePathAreSearched) {
   EXPECT_EQ(resolveMeshPath("file://" + found, elsewhere, {}), found);
 }
 
+// docs/robots.md: robot.package_path first, then ROS_PACKAGE_PATH, then the URDF's own folder
+// and its parents; three copies of one package, one in each place, tell which was taken
+TEST(RobotLoader, MeshLookupTakesPackagePathThenRosPackagePathThenTheUrdfsFolders) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / "rcmsim_mesh_order";
+  fs::remove_all(root);
+  for (const char* where : {"given", "ros", "urdf_dir"}) {
+    fs::create_directories(root / where / "fake_arm_description/meshes");
+    fs::copy_file(kFixtures + "fake_arm_description/meshes/link5.stl",
+                  root / where / "fake_arm_description/meshes/link5.stl");
+  }
+  const std::string uri = "package://fake_arm_description/meshes/link5.stl";
+  const std::string urdf = (root / "urdf_dir/arm.urdf").string();
+  const auto taken = [&](const std::vector<std::string>& package_path) {
+    const std::string p = resolveMeshPath(uri, urdf, package_path);
+    for (const char* where : {"given", "ros", "urdf_dir"}) {
+      if (p.find("/" + std::string(where) + "/") != std::string::npos) return std::string(where);
+    }
+    return "(none: " + p + ")";
+  };
+  ::setenv("ROS_PACKAGE_PATH", (root / "ros").c_str(), 1);
+  EXPECT_EQ(taken({(root / "given").string()}), "given");
+  EXPECT_EQ(taken({}), "ros");
+  ::unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_EQ(taken({}), "urdf_dir");
+  fs::remove_all(root);
+}
+
 TEST(RobotLoader, ABranchingTreeNeedsTipLinkAndKeepsItsFingersWelded) {
   try {
     load("branching_gripper.urdf");

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <string>
+
+#include "rcmsim/control/kinematics.hpp"
 
 namespace rcmsim::description {
 namespace {
@@ -45,6 +49,44 @@ TEST(UrdfLoader, RefusesWhatIsNotASevenJointChainWithOneLineNamingTheSource) {
   EXPECT_THROW(loadArmModelFromUrdfString("<robot", "broken.urdf"), UrdfError);
   EXPECT_THROW(loadArmModelFromUrdf("/nonexistent/arm.urdf"), UrdfError);
   EXPECT_THROW(loadArmModelFromUrdf(kArm, "no_such_link"), UrdfError);
+}
+
+
+// docs/robots.md: the iiwa and UR5e files were written from published kinematics. Checked here
+// against those numbers, computed independently: the iiwa's link lengths stacked at q = 0, and
+// the UR5e's standard DH table (its link frames are the DH frames) at random configurations.
+TEST(UrdfLoader, TheIiwaAndUr5eFollowTheirPublishedKinematics) {
+  const control::ArmModel iiwa = loadArmModelFromUrdf(RCMSIM_MODEL_DIR "/iiwa14.urdf");
+  control::KinematicsData kin;
+  control::forwardKinematics(iiwa, control::JointVector::Zero(7), kin);
+  std::printf("  iiwa14 flange at q = 0: %.6f %.6f %.6f m\n", kin.X_WF.translation().x(),
+              kin.X_WF.translation().y(), kin.X_WF.translation().z());
+  EXPECT_LT(kin.X_WF.translation().head<2>().norm(), 1e-12);
+  EXPECT_NEAR(kin.X_WF.translation().z(), 0.36 + 0.42 + 0.40 + 0.126, 1e-9);
+
+  const control::ArmModel ur = loadArmModelFromUrdf(RCMSIM_MODEL_DIR "/ur5e.urdf");
+  ASSERT_EQ(ur.dof, 6);
+  const double a[6] = {0, -0.425, -0.3922, 0, 0, 0};
+  const double d[6] = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
+  const double alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
+  double worst = 0.0;
+  for (int n = 0; n < 16; ++n) {
+    control::JointVector q(6);
+    for (int i = 0; i < 6; ++i) q[i] = std::sin(1.7 * n + 0.9 * i) * 2.0;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 6; ++i) {
+      Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
+      A.linear() = (Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+      A.translation() = Eigen::Vector3d(a[i] * std::cos(q[i]), a[i] * std::sin(q[i]), d[i]);
+      T = T * A;
+    }
+    control::forwardKinematics(ur, q, kin);
+    worst = std::max({worst, (kin.X_WF.translation() - T.translation()).norm(), (kin.X_WF.linear() - T.linear()).norm()});
+  }
+  std::printf("  ur5e against its DH table: largest difference %.3g\n", worst);
+  EXPECT_LT(worst, 1e-9);
 }
 
 }  // namespace

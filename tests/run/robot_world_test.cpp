@@ -86,6 +86,15 @@ TEST(RobotWorld, DerivedLimitsEffortArmatureFrictionAndGainsReachTheCompiledMode
   for (int g = 0; g < m->ngeom; ++g) EXPECT_NE(m->geom_group[g], 3) << mj_id2name(m.get(), mjOBJ_GEOM, g);
 }
 
+// docs/robots.md quotes the Panda's servo gains at default.yaml's start
+TEST(RobotWorld, ThePandasServoGainsAtTheDefaultStartAreTheDocumentedOnes) {
+  const scenario::Scenario s = scenario::loadScenario(RCMSIM_SCENARIO_DIR "/default.yaml");
+  const RobotSetup r = setupRobot(s, RCMSIM_MODEL_DIR);
+  const double documented[7] = {1463, 3197, 2018, 1539, 218, 237, 202};  // N m s/rad
+  ASSERT_EQ(r.mjcf.kv.size(), 7u);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.mjcf.kv[i], documented[i], 0.5) << "joint " << i + 1;
+}
+
 TEST(RobotWorld, ExportKeepsTheCollisionGeometryInGroupThree) {
   // awkward_meshes has <collision> elements
   const scenario::Scenario s = scenario::loadScenarioFromString(
