@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -147,8 +148,40 @@ TEST(CliSuite, EveryComparedMetricPassesWithinTheToleranceAndFailsBeyondIt) {
     const CommandResult fail = test(c.fail_t);
     EXPECT_EQ(fail.status, 4) << fail.out << fail.err;
     EXPECT_NE(fail.out.find(c.label + ": baseline"), std::string::npos) << fail.out;
+    // docs/regression-tests.md's form: "rcm_max: baseline 7.8e-07 m, now 8.2e-07 m (+5 %, tolerance 2 %)"
+    if (c.scale > 0.0) {
+      EXPECT_TRUE(std::regex_search(fail.out, std::regex(c.label + ": baseline [0-9.e+-]+ [^,]*, now [0-9.e+-]+ [^(]*\\(\\+5 %, tolerance 2 %\\)")))
+          << fail.out;
+    }
   }
   writeText(metrics, original);
+}
+
+// the sixth compared metric, the trocar force max, exists in dynamic runs only
+TEST(CliSuite, TheTrocarForceOfADynamicRunIsComparedToo) {
+  ScratchDir tmp("suite_force");
+  std::filesystem::create_directories(tmp / "suite");
+  writeText(tmp / "suite/default.yaml", readFile(kScenarios + "default.yaml"));
+  ASSERT_EQ(rcmsim("baseline '" + (tmp / "suite") + "' --out '" + (tmp / "base") + "'", tmp).status, 0);
+  const std::string metrics = tmp / "base/default/metrics.json";
+  std::string json = readFile(metrics);
+  const auto [at, len] = jsonNumberAt(json, "insertion.trocar_force_n.max");
+  ASSERT_NE(at, std::string::npos);
+  const double now = std::stod(json.substr(at, len));
+  ASSERT_GT(now, 0.0);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", now / 1.05);
+  json.replace(at, len, buf);
+  writeText(metrics, json);
+  const auto test = [&](const char* t) {
+    return rcmsim("test '" + (tmp / "suite") + "' --baseline '" + (tmp / "base") + "' --tolerance " + t + " --out '" +
+                      (tmp / "out") + "'",
+                  tmp);
+  };
+  EXPECT_EQ(test("0.1").status, 0);
+  const CommandResult fail = test("0.02");
+  EXPECT_EQ(fail.status, 4) << fail.out;
+  EXPECT_NE(fail.out.find("force_max: baseline"), std::string::npos) << fail.out;
 }
 
 // the suite's exit is the worst of its cases, bad input (2) over an aborted run (3) over a
