@@ -1,4 +1,6 @@
 #include "rcmsim/app/scenario_input.hpp"
+
+#include "rcmsim/run/timeseries_writer.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
 #include <cstdio>
 #include <cmath>
@@ -74,8 +76,10 @@ std::string checkOutputFile(const std::string& path, const std::string& option) 
 void checkCsvBudget(const scenario::Scenario& s, double t_end, int dof, double max_bytes) {
   const double steps = std::floor(t_end / s.control.period + 1e-9) + 1.0;
   const double rows = std::ceil(steps / s.output.log_every);
-  const double columns = 22.0 + 2.0 * dof;  // TimeseriesWriter::columnCount
-  const double bytes = rows * columns * 15.0;
+  const double columns = run::TimeseriesWriter::columnCount(dof);
+  // bytes a field: the shipped runs write 15.0 to 16.6 (a shortest round-trip double and its
+  // comma); 17 keeps the estimate above them
+  const double bytes = rows * columns * kCsvBytesPerField;
   if (bytes > max_bytes) {
     char buf[400];
     std::snprintf(buf, sizeof buf,

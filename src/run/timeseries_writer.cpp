@@ -30,7 +30,7 @@ std::size_t put(char* buf, std::size_t len, double x) {
 
 }  // namespace
 
-int TimeseriesWriter::columnCount(int dof) { return 22 + 2 * dof; }
+int TimeseriesWriter::columnCount(int dof) { return 20 + 2 * dof; }
 
 int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
   int n = 0;
@@ -58,7 +58,7 @@ int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
 std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
   // one list of the columns: rowValues(); the integers among them (phase, status, limited)
   // are written by to_chars as integers ("1", not "1.0")
-  std::array<double, 22 + 2 * control::kMaxArmDof> v{};
+  std::array<double, 20 + 2 * control::kMaxArmDof> v{};
   const int count = rowValues(r, v.data());
   std::size_t n = 0;
   for (int i = 0; i < count; ++i) n = put(buf, n, v[static_cast<std::size_t>(i)]);

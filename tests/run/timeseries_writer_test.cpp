@@ -41,6 +41,22 @@ TEST(TimeseriesWriter, HeaderNamesUnitsAndRequiredColumns) {
   }
 }
 
+// columnCount() sizes the Python arrays and the CSV budget: it is the header's and a row's count
+TEST(TimeseriesWriter, TheColumnCountIsTheHeadersAndARowsForSixAndSevenJoints) {
+  for (int dof : {6, 7}) {
+    TimeseriesRow r;
+    r.q_rad = control::JointVector::Zero(dof);
+    r.qd_cmd_rad_s = control::JointVector::Zero(dof);
+    std::array<double, 64> v{};
+    EXPECT_EQ(TimeseriesWriter::rowValues(r, v.data()), TimeseriesWriter::columnCount(dof)) << dof;
+    EXPECT_EQ(static_cast<int>(split(TimeseriesWriter::header(dof)).size()), TimeseriesWriter::columnCount(dof)) << dof;
+    char buf[4096];
+    const std::size_t n = TimeseriesWriter::formatRow(r, buf);
+    EXPECT_EQ(static_cast<int>(std::count(buf, buf + n, ',')) + 1, TimeseriesWriter::columnCount(dof)) << dof;
+  }
+  EXPECT_EQ(TimeseriesWriter::columnCount(7), 34);
+}
+
 TEST(TimeseriesWriter, RowsRoundTripExactlyAndAppearOnlyAfterFinish) {
   const auto dir = scratch("rt");
   const auto path = (dir / "timeseries.csv").string();

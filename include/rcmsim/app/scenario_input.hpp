@@ -33,6 +33,9 @@ void checkVideoBudget(const scenario::Scenario& s, double t_end);
 
 /// The largest timeseries.csv a run writes unless told otherwise (--max-csv-bytes): 2 GB.
 constexpr double kDefaultMaxCsvBytes = 2e9;
+/// bytes a timeseries.csv field is estimated at (checkCsvBudget): the shipped runs write 15.0 to
+/// 16.6 a field
+constexpr double kCsvBytesPerField = 17.0;
 
 /// Throws scenario::ScenarioError naming output.log_every when the timeseries.csv of a run of
 /// a `dof`-joint arm up to t_end (s) would hold more than `max_bytes`, estimated at 15 bytes a
