@@ -263,6 +263,53 @@ TEST(CliHardening, ACtrlCToTheWholeGroupLeavesFfmpegToRcmsimAndThePlayableVideo)
   expectInterruptedRun(tmp);
 }
 
+// docs/hardening.md: compare honours SIGINT too: every method's run ends at its next step with
+// its folder closed (metrics.json marked interrupted, the CSV renamed into place), compare.csv
+// is written, and the exit is 130
+TEST(CliHardening, AnInterruptedCompareClosesEveryMethodsOutputs) {
+  ScratchDir tmp("hard_compare_int");
+  const std::string out = tmp / "c";
+  const std::string csv_tmp = out + "/task_priority/timeseries.csv.tmp";
+  const CommandResult r = runShell(
+      "{ '" + std::string(RCMSIM_BINARY) + "' compare '" + kScenarios +
+          "default.yaml' --methods task_priority,weighted --no-plots --no-expect --param duration=300 "
+          "--param control.v_tissue=0.0002 --out '" + out + "' & pid=$!; i=0; while [ ! -s '" + csv_tmp +
+          "' ] && [ $i -lt 300 ]; do sleep 0.1; i=$((i+1)); done; sleep 0.3; kill -INT $pid; wait $pid; }",
+      tmp);
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_NE(r.err.find("compare interrupted by signal 2"), std::string::npos) << r.err;
+  for (const char* method : {"task_priority", "weighted"}) {
+    SCOPED_TRACE(method);
+    const std::string m = readFile(out + "/" + method + "/metrics.json");
+    EXPECT_NE(m.find("\"abort_reason\": \"interrupted\""), std::string::npos) << m;
+    EXPECT_LT(jsonNumber(m, "sim_time_s"), 300.0);
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + method + "/timeseries.csv"));
+    EXPECT_FALSE(std::filesystem::exists(out + "/" + method + "/timeseries.csv.tmp"));
+  }
+  EXPECT_TRUE(std::filesystem::exists(out + "/compare.csv"));
+}
+
+// docs/hardening.md: a signal at once, during the start-up, ends `run` with its exit status and
+// nothing written; and a command that keeps the default (render) ends at once without its output.
+// SIGTERM: a background job of a non-interactive shell starts with SIGINT ignored.
+TEST(CliHardening, ASignalDuringTheStartUpOrToRenderLeavesNothingWritten) {
+  ScratchDir tmp("hard_startup");
+  const CommandResult run = runShell("{ '" + std::string(RCMSIM_BINARY) + "' run '" + kScenarios +
+                                         "default.yaml' --quiet --out '" + (tmp / "o") +
+                                         "' & pid=$!; kill -TERM $pid; wait $pid; }",
+                                     tmp);
+  EXPECT_EQ(run.status, 143) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "o/metrics.json"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "o/timeseries.csv"));
+  const CommandResult render = runShell("{ '" + std::string(RCMSIM_BINARY) + "' render '" + kScenarios +
+                                            "default.yaml' --param duration=300 --param control.v_tissue=0.0002 "
+                                            "--at 250 --out '" + (tmp / "f.png") +
+                                            "' & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid; }",
+                                        tmp);
+  EXPECT_EQ(render.status, 143) << render.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "f.png"));
+}
+
 TEST(CliHardening, AnInterruptedSweepResumesToTheSameBytes) {
   ScratchDir tmp("hard_resume");
   const std::string args = "sweep '" + kScenarios +

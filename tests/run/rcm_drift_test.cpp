@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rcmsim/run/runner.hpp"
+#include "rcmsim/scenario/scenario_error.hpp"
 #include "rcmsim/scenario/scenario_loader.hpp"
 
 namespace rcmsim::run {
@@ -74,6 +75,28 @@ TEST(RcmDrift, LastTenthOfALongInsertionIsNoWorseThanTheFirst) {
   // each other, so 10 % growth of the last over the first is the drift band
   EXPECT_LE(last, first * 1.1) << "the RCM drifts";
   EXPECT_LT(m.rcm_error_m.max(), 1e-4);
+}
+
+}  // namespace
+}  // namespace rcmsim::run
+
+namespace rcmsim::run {
+namespace {
+
+// docs/hardening.md: the runner checks the step budget itself, for callers that skip the
+// command line's own check (the library, Python)
+TEST(RunnerBudget, TheRunnerRefusesARunOverItsStepBudgetBeforeItSteps) {
+  const scenario::Scenario s = scenario::loadScenarioFromString(kLongCircle, "drift.yaml");
+  Runner runner(s, RCMSIM_MODEL_DIR);
+  RunOptions opt;
+  opt.max_steps = 1000;
+  try {
+    (void)runner.run(opt);
+    FAIL() << "ran over its step budget";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("over the budget of 1000"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(runner.simulation().time(), 0.0);  // not a step was taken
 }
 
 }  // namespace
