@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -180,6 +181,32 @@ TEST(RobotLoader, ABranchingTreeNeedsTipLinkAndKeepsItsFingersWelded) {
   const RobotDescription d = load("branching_gripper.urdf", "hand");
   EXPECT_EQ(d.dof(), 7);
   EXPECT_TRUE(anyWarning(d.warnings, "(prismatic) is off the chain"));
+}
+
+// docs/robots.md: a capsule standing in for a mesh runs from the body origin to the next
+// joint, of radius a tenth of that length clamped to 15-50 mm
+TEST(RobotLoader, AStandInCapsuleRunsToTheNextJointWithATenthOfItsLengthAsRadius) {
+  const RobotDescription d = load("awkward_meshes.urdf");
+  ArmMjcfOptions o;
+  o.q_servo = control::JointVector::Zero(d.dof());
+  o.meshes_as_stand_ins = true;
+  const ArmMjcf m = generateArmMjcf(d, o);
+  const std::regex capsule("type=\"capsule\" fromto=\"0 0 0 ([^ ]+) ([^ ]+) ([^\"]+)\" size=\"([^\"]+)\"");
+  int n = 0;
+  for (auto it = std::sregex_iterator(m.bodies.begin(), m.bodies.end(), capsule); it != std::sregex_iterator(); ++it) {
+    const Eigen::Vector3d to(std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]));
+    const double r = std::stod((*it)[4]);
+    EXPECT_DOUBLE_EQ(r, std::clamp(0.1 * to.norm(), 0.015, 0.05)) << (*it)[0];
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+  // each ends at the next joint's origin: the capsule of the first moving body ends at joint 2
+  const std::size_t b = m.bodies.find("<body name=\"link1\"");
+  std::smatch first;
+  const std::string rest = m.bodies.substr(b);
+  ASSERT_TRUE(std::regex_search(rest, first, capsule));
+  const Eigen::Vector3d to(std::stod(first[1]), std::stod(first[2]), std::stod(first[3]));
+  EXPECT_LT((to - d.arm.joints[1].X_PJ.translation()).norm(), 1e-15);
 }
 
 // docs/robots.md: a moving body without mass gets the stand-in 0.01 kg and 1e-5 kg m^2, and a
