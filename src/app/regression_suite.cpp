@@ -264,6 +264,8 @@ std::vector<std::string> collectScenarioFiles(const std::vector<std::string>& pa
       files.insert(files.end(), here.begin(), here.end());
     } else if (fs::is_regular_file(p, ec)) {
       files.push_back(p);
+    } else if (fs::exists(p, ec)) {
+      throw std::invalid_argument(p + ": is a device, pipe or socket, not a scenario file or folder");
     } else {
       throw std::invalid_argument(p + ": no such scenario file or folder");
     }

@@ -300,7 +300,7 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
                 "during the approach, turns the tool about the incision point onto the path's first segment, so that the insertion starts along the path (a rotation about R lies in the alignment task's null space); 0 turns it off (the paper's approach)",
                 {kNonNegative, kEulerStable}),
       number<C>("beta", RCMSIM_MEMBER(beta), "1/s", "return-to-path gain", {kNegative, kEulerStable}),
-      number<C>("v_tissue", RCMSIM_MEMBER(v_tissue), "m/s", "tip speed along the path", {kPositive}),
+      number<C>("v_tissue", RCMSIM_MEMBER(v_tissue), "m/s", "tip speed along the path (surgical tissue speeds are mm/s to cm/s)", {kPositive, atMost(1.0)}),
       number<C>("approach_tolerance", RCMSIM_MEMBER(approach_tolerance), "m",
                 "the approach ends when the tip is this close to the incision point", {kPositive}),
       choice<C, control::NullSpaceMethod>("nullspace", RCMSIM_MEMBER(null_space),
