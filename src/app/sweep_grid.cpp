@@ -80,6 +80,11 @@ SweepAxis parseSweepAxis(const std::string& kv) {
       } else {
         v = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
       }
+      // values that round to the same text would run the same point twice
+      if (!axis.values.empty() && formatDouble(v) == axis.values.back()) {
+        throw std::invalid_argument("--param " + axis.key + ": '" + spec + "' gives the value " + formatDouble(v) +
+                                    " twice; use fewer points");
+      }
       axis.values.push_back(formatDouble(v));
     }
   } else if (parts.size() == 1) {

@@ -39,6 +39,7 @@ void ControllerConfig::validate() const {
   nonNegative("entry_alignment_gain", entry_alignment_gain, "1/s");
   if (!std::isfinite(beta) || !(beta < 0.0)) fail("beta", beta, "< 0 1/s");
   positive("v_tissue", v_tissue, "m/s");
+  if (!(v_tissue <= 1.0)) fail("v_tissue", v_tissue, "<= 1 m/s (surgical tissue speeds are mm/s to cm/s)");
   positive("approach_tolerance", approach_tolerance, "m");
   positive("path_end_tolerance", path_end_tolerance, "m");
   nonNegative("min_insertion_depth", min_insertion_depth, "m");

@@ -93,16 +93,29 @@ std::string meshProblem(const std::string& path) {
 }
 
 // the principal inertias of I, raised where needed so that MuJoCo accepts them (positive, and
-// each at most the sum of the other two)
-Eigen::Matrix3d regularised(const Eigen::Matrix3d& I, bool& changed) {
+// each at most the sum of the other two, in floating point: MuJoCo 2.2.2 checks A + B >= C
+// without a tolerance), with the principal axes (columns of V) and the tensor they make
+struct Principal {
+  Eigen::Vector3d l;  ///< ascending
+  Eigen::Matrix3d V;  ///< a rotation: right-handed columns
+  Eigen::Matrix3d I;  ///< V diag(l) V^T
+  bool changed{false};
+};
+
+Principal regularised(const Eigen::Matrix3d& I) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (I + I.transpose()));
-  Eigen::Vector3d l = eig.eigenvalues();
-  const Eigen::Vector3d l0 = l;
-  for (int i = 0; i < 3; ++i) l[i] = std::max(l[i], kMinPrincipalInertia);
+  Principal p;
+  p.l = eig.eigenvalues();
+  p.V = eig.eigenvectors();
+  if (p.V.determinant() < 0.0) p.V.col(2) *= -1.0;
+  const Eigen::Vector3d l0 = p.l;
+  for (int i = 0; i < 3; ++i) p.l[i] = std::max(p.l[i], kMinPrincipalInertia);
   // sorted ascending: l2 <= l0 + l1 is the only inequality that can fail
-  if (l[2] > l[0] + l[1]) l[1] = l[2] - l[0];
-  changed = (l - l0).norm() > 1e-12 * std::max(1.0, l0.cwiseAbs().maxCoeff());
-  return eig.eigenvectors() * l.asDiagonal() * eig.eigenvectors().transpose();
+  if (p.l[2] > p.l[0] + p.l[1]) p.l[1] = p.l[2] - p.l[0];
+  while (p.l[0] + p.l[1] < p.l[2]) p.l[1] = std::nextafter(p.l[1], INFINITY);  // round-off
+  p.changed = (p.l - l0).norm() > 1e-12 * std::max(1.0, l0.cwiseAbs().maxCoeff());
+  p.I = eig.eigenvectors() * p.l.asDiagonal() * eig.eigenvectors().transpose();
+  return p;
 }
 
 struct Emitter {
@@ -187,9 +200,9 @@ struct Emitter {
       in.mass = kStandInMass;
       in.I_C_B = kStandInInertia * Eigen::Matrix3d::Identity();
     }
-    bool changed = false;
-    const Eigen::Matrix3d I = regularised(in.I_C_B, changed);
-    if (changed && b.inertial.mass > 0.0) {
+    const Principal pr = regularised(in.I_C_B);
+    const Eigen::Matrix3d& I = pr.I;
+    if (pr.changed && b.inertial.mass > 0.0) {
       out.warnings.push_back(d.urdf_path + ": warning: the inertia of link '" + b.link +
                              "' is not physical (a principal moment <= 0 or above the sum of the "
                              "other two); it was raised to the nearest one MuJoCo accepts");
@@ -203,16 +216,12 @@ struct Emitter {
     // a full tensor goes in as its principal axes: MuJoCo 2.2.2 diagonalises a fullinertia with
     // a Jacobi iteration that stops at an off-diagonal of 1e-12 kg m^2, which leaves errors of
     // about 1e-9 kg m^2 in the compiled tensor; Eigen's decomposition is exact to round-off
-    // (tests/sim/urdf_native_crosscheck_test.cpp)
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-    Eigen::Matrix3d V = eig.eigenvectors();
-    if (V.determinant() < 0.0) V.col(2) *= -1.0;
-    Eigen::Quaterniond q(V);
+    // (tests/sim/urdf_native_crosscheck_test.cpp), and its moments are the ones just checked
+    Eigen::Quaterniond q(pr.V);
     q.normalize();
     if (q.w() < 0.0) q.coeffs() *= -1.0;
-    const Eigen::Vector3d l = eig.eigenvalues();
     os << "quat=\"" << num(q.w()) << " " << num(q.x()) << " " << num(q.y()) << " " << num(q.z())
-       << "\" diaginertia=\"" << vec(l) << "\"/>\n";
+       << "\" diaginertia=\"" << vec(pr.l) << "\"/>\n";
   }
 
   void geoms(std::ostream& os, const ArmBody& b, int body, const std::string& indent) {

@@ -242,6 +242,9 @@ TEST(CliHardening, SigtermEndsTheRunWithItsOutputsClosedAndExit143) {
 // kill needs -s for a group).
 TEST(CliHardening, ACtrlCToTheWholeGroupLeavesFfmpegToRcmsimAndThePlayableVideo) {
   ScratchDir tmp("hard_pgroup");
+  if (runShell("command -v setsid && command -v pgrep && command -v ps", tmp).status != 0) {
+    GTEST_SKIP() << "needs setsid, pgrep and ps (Debian: util-linux, procps; tools/install-deps.sh --tests)";
+  }
   const std::string csv_tmp = tmp / "o/timeseries.csv.tmp";
   const CommandResult r = runShell(
       "{ setsid '" + std::string(RCMSIM_BINARY) + "' run '" + kScenarios +
@@ -294,13 +297,28 @@ TEST(CliHardening, AnInterruptedCompareClosesEveryMethodsOutputs) {
 // SIGTERM: a background job of a non-interactive shell starts with SIGINT ignored.
 TEST(CliHardening, ASignalDuringTheStartUpOrToRenderLeavesNothingWritten) {
   ScratchDir tmp("hard_startup");
+  // the signal goes once the child is rcmsim (not the shell before its exec), during the start-up
+  // (about 70 ms here); should it land after the start-up, the run's own close applies: either
+  // way nothing half-written or unmarked
   const CommandResult run = runShell("{ '" + std::string(RCMSIM_BINARY) + "' run '" + kScenarios +
                                          "default.yaml' --quiet --out '" + (tmp / "o") +
-                                         "' & pid=$!; kill -TERM $pid; wait $pid; }",
+                                         "' & pid=$!; i=0; while [ \"$(readlink /proc/$pid/exe)\" != '" +
+                                         std::string(RCMSIM_BINARY) + "' ] && [ $i -lt 2000 ]; do i=$((i+1)); done; "
+                                         "sleep 0.01; kill -TERM $pid; wait $pid; }",
                                      tmp);
+  // (before main installs the handler the default action ends it, also with 143 and nothing
+  // written; which of the three it was is printed)
   EXPECT_EQ(run.status, 143) << run.err;
-  EXPECT_FALSE(std::filesystem::exists(tmp / "o/metrics.json"));
-  EXPECT_FALSE(std::filesystem::exists(tmp / "o/timeseries.csv"));
+  if (std::filesystem::exists(tmp / "o/metrics.json")) {
+    std::printf("the signal came after the start-up\n");
+    EXPECT_NE(readFile(tmp / "o/metrics.json").find("\"abort_reason\": \"interrupted\""), std::string::npos) << run.err;
+  } else {
+    std::printf("the signal came %s\n", run.err.find("before the run started: nothing written") != std::string::npos
+                                            ? "during the start-up, to rcmsim's handler"
+                                            : "before main (the default action)");
+    EXPECT_FALSE(std::filesystem::exists(tmp / "o/timeseries.csv"));
+    EXPECT_FALSE(std::filesystem::exists(tmp / "o/timeseries.csv.tmp"));
+  }
   const CommandResult render = runShell("{ '" + std::string(RCMSIM_BINARY) + "' render '" + kScenarios +
                                             "default.yaml' --param duration=300 --param control.v_tissue=0.0002 "
                                             "--at 250 --out '" + (tmp / "f.png") +

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -162,6 +163,20 @@ TEST(RobotLoader, MeshLookupTakesPackagePathThenRosPackagePathThenTheUrdfsFolder
     }
     return "(none: " + p + ")";
   };
+  // the caller's ROS_PACKAGE_PATH is put back however the test ends
+  struct RestoreEnv {
+    std::optional<std::string> saved;
+    RestoreEnv() {
+      if (const char* v = std::getenv("ROS_PACKAGE_PATH")) saved = v;
+    }
+    ~RestoreEnv() {
+      if (saved) {
+        ::setenv("ROS_PACKAGE_PATH", saved->c_str(), 1);
+      } else {
+        ::unsetenv("ROS_PACKAGE_PATH");
+      }
+    }
+  } restore;
   ::setenv("ROS_PACKAGE_PATH", (root / "ros").c_str(), 1);
   EXPECT_EQ(taken({(root / "given").string()}), "given");
   EXPECT_EQ(taken({}), "ros");

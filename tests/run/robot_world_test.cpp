@@ -135,7 +135,10 @@ TEST(RobotWorld, AUrdfNameTheWorldUsesItselfGetsThePrefix) {
   const description::ArmMjcf mjcf = description::generateArmMjcf(d, o);
   EXPECT_NE(mjcf.bodies.find("<body name=\"urdf_tool\""), std::string::npos);
   EXPECT_NE(mjcf.bodies.find("<joint name=\"urdf_trocar_x\""), std::string::npos);
-  EXPECT_EQ(mjcf.bodies.find("<body name=\"tool\" pos"), mjcf.bodies.rfind("<body name=\"tool\" pos"));
+  // one body named tool: the generator's own (holding the world's tool), not the URDF's link
+  const std::size_t tool = mjcf.bodies.find("<body name=\"tool\" pos");
+  ASSERT_NE(tool, std::string::npos);
+  EXPECT_EQ(tool, mjcf.bodies.rfind("<body name=\"tool\" pos"));
   EXPECT_EQ(mjcf.joint_names[3], "urdf_trocar_x");
   // and the world compiles with it: no clash with its own tool and trocar
   sim::WorldConfig cfg;
@@ -150,6 +153,40 @@ TEST(RobotWorld, AUrdfNameTheWorldUsesItselfGetsThePrefix) {
   sim::MjModelPtr m = sim::loadWorld(std::string(RCMSIM_MODEL_DIR) + "/world.xml.in", cfg);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "urdf_tool"), 0);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_JOINT, "trocar_x"), 0);  // the world's own
+}
+
+// a non-physical tensor that is not diagonal in the link frame (rotated by its inertial rpy) is
+// raised to the triangle's edge and written as principal axes that MuJoCo, which checks
+// A + B >= C with no tolerance, compiles
+TEST(RobotWorld, ARaisedRotatedTensorCompiles) {
+  std::string text = readText(RCMSIM_TEST_DIR "/description/urdf/awkward_order.urdf");
+  const std::string inertial =
+      "<origin xyz=\"0 0 0.05\" rpy=\"0 0 0\"/>\n      <mass value=\"2.5\"/>\n      <inertia ixx=\"0.00308333\" "
+      "ixy=\"0\" ixz=\"0\" iyy=\"0.00308333\" iyz=\"0\" izz=\"0.002\"/>";
+  ASSERT_NE(text.find(inertial), std::string::npos);
+  text.replace(text.find(inertial), inertial.size(),
+               "<origin xyz=\"0 0 0.05\" rpy=\"0.3 0.2 0.1\"/><mass value=\"2.5\"/>"
+               "<inertia ixx=\"0.7\" ixy=\"0.01\" ixz=\"0\" iyy=\"0.1\" iyz=\"0.02\" izz=\"0.1\"/>");
+  description::RobotSource src;
+  src.urdf_path = "raised.urdf";
+  src.tip_link = "tool0";
+  const description::RobotDescription d = description::loadRobotDescriptionFromString(text, src);
+  description::ArmMjcfOptions o;
+  o.q_servo = control::JointVector::Zero(d.dof());
+  const description::ArmMjcf mjcf = description::generateArmMjcf(d, o);
+  ASSERT_FALSE(mjcf.warnings.empty());
+  EXPECT_NE(mjcf.warnings[0].find("is not physical"), std::string::npos) << mjcf.warnings[0];
+  sim::WorldConfig cfg;
+  cfg.q_initial = control::JointVector::Zero(d.dof());
+  cfg.arm_assets = mjcf.assets;
+  cfg.arm_bodies = mjcf.bodies;
+  cfg.arm_actuators = mjcf.actuators;
+  sim::MjModelPtr m = sim::loadWorld(std::string(RCMSIM_MODEL_DIR) + "/world.xml.in", cfg);
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, "link1");
+  ASSERT_GE(b, 0);
+  const double* I = m->body_inertia + 3 * b;
+  std::printf("  link1 principal moments %.17g %.17g %.17g\n", I[0], I[1], I[2]);
+  EXPECT_GE(I[0] + I[1], I[2]);
 }
 
 }  // namespace

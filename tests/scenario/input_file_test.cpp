@@ -38,6 +38,7 @@ TEST(InputFile, RefusesWhatIsNotARegularFileAndHoldsTheCapWhileReading) {
   // a regular file whose size says 0 but which holds more (procfs): the cap holds while reading
   EXPECT_EQ(refusal("/proc/self/maps", 16), "grew over the cap of 0 MiB on input files");
   EXPECT_NE(refusal("/proc/self/maps"), "grew over the cap of 64 MiB on input files");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

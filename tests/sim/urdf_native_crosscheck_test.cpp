@@ -301,6 +301,8 @@ TEST_P(UrdfNativeCrossCheckTest, GeneratedArmEqualsWhatMujocoCompilesFromTheSame
   EXPECT_LE(max_I, native_tol);
   EXPECT_LE(max_qM, native_tol);
   EXPECT_LE(max_exact_gen, kInertiaTol) << "rcmsim's compiled inertia is not the URDF's";
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
   std::printf("  %s: servo-gain M_ii against MuJoCo's qM diagonal: %.3g kg m^2\n", c.name.c_str(), max_Mii);
   EXPECT_LE(max_Mii, kInertiaTol);
   if (!c.native_eig3) {

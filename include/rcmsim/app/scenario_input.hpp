@@ -38,8 +38,9 @@ constexpr double kDefaultMaxCsvBytes = 2e9;
 constexpr double kCsvBytesPerField = 17.0;
 
 /// Throws scenario::ScenarioError naming output.log_every when the timeseries.csv of a run of
-/// a `dof`-joint arm up to t_end (s) would hold more than `max_bytes`, estimated at 15 bytes a
-/// field (the shipped runs write 14.4 to 14.5); the message gives the size, rows and columns.
+/// a `dof`-joint arm up to t_end (s) would hold more than `max_bytes`, estimated at
+/// kCsvBytesPerField bytes a field of TimeseriesWriter::columnCount(dof) columns; the message
+/// gives the size, rows and columns.
 void checkCsvBudget(const scenario::Scenario& s, double t_end, int dof, double max_bytes);
 
 /// Removes the files a run writes (metrics.json, timeseries.csv, errors.png, path.png,
