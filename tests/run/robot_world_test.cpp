@@ -121,18 +121,28 @@ TEST(RobotWorld, ExportKeepsTheCollisionGeometryInGroupThree) {
   EXPECT_GT(export_group3, 0);
 }
 
+// an edited awkward_order.urdf (tip tool0), read from its text
+description::RobotDescription describe(const std::string& text, const std::string& name) {
+  description::RobotSource src;
+  src.urdf_path = name;
+  src.tip_link = "tool0";
+  return description::loadRobotDescriptionFromString(text, src);
+}
+
+// its MJCF with the servo gains at q = 0
+description::ArmMjcf armAtZero(const description::RobotDescription& d) {
+  description::ArmMjcfOptions o;
+  o.q_servo = control::JointVector::Zero(d.dof());
+  return description::generateArmMjcf(d, o);
+}
+
 TEST(RobotWorld, AUrdfNameTheWorldUsesItselfGetsThePrefix) {
   // awkward_order with its link3 named "tool" and joint4 named "trocar_x": the world's own names
   std::string text = readText(RCMSIM_TEST_DIR "/description/urdf/awkward_order.urdf");
   for (std::size_t at; (at = text.find("\"link3\"")) != std::string::npos;) text.replace(at, 7, "\"tool\"");
   for (std::size_t at; (at = text.find("\"joint4\"")) != std::string::npos;) text.replace(at, 8, "\"trocar_x\"");
-  description::RobotSource src;
-  src.urdf_path = "renamed.urdf";
-  src.tip_link = "tool0";
-  const description::RobotDescription d = description::loadRobotDescriptionFromString(text, src);
-  description::ArmMjcfOptions o;
-  o.q_servo = control::JointVector::Zero(d.dof());
-  const description::ArmMjcf mjcf = description::generateArmMjcf(d, o);
+  const description::RobotDescription d = describe(text, "renamed.urdf");
+  const description::ArmMjcf mjcf = armAtZero(d);
   EXPECT_NE(mjcf.bodies.find("<body name=\"urdf_tool\""), std::string::npos);
   EXPECT_NE(mjcf.bodies.find("<joint name=\"urdf_trocar_x\""), std::string::npos);
   // one body named tool: the generator's own (holding the world's tool), not the URDF's link
@@ -167,13 +177,8 @@ TEST(RobotWorld, ARaisedRotatedTensorCompiles) {
   text.replace(text.find(inertial), inertial.size(),
                "<origin xyz=\"0 0 0.05\" rpy=\"0.3 0.2 0.1\"/><mass value=\"2.5\"/>"
                "<inertia ixx=\"0.7\" ixy=\"0.01\" ixz=\"0\" iyy=\"0.1\" iyz=\"0.02\" izz=\"0.1\"/>");
-  description::RobotSource src;
-  src.urdf_path = "raised.urdf";
-  src.tip_link = "tool0";
-  const description::RobotDescription d = description::loadRobotDescriptionFromString(text, src);
-  description::ArmMjcfOptions o;
-  o.q_servo = control::JointVector::Zero(d.dof());
-  const description::ArmMjcf mjcf = description::generateArmMjcf(d, o);
+  const description::RobotDescription d = describe(text, "raised.urdf");
+  const description::ArmMjcf mjcf = armAtZero(d);
   ASSERT_FALSE(mjcf.warnings.empty());
   EXPECT_NE(mjcf.warnings[0].find("is not physical"), std::string::npos) << mjcf.warnings[0];
   sim::WorldConfig cfg;
