@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "rcmsim/app/plot_collector.hpp"
@@ -52,33 +53,51 @@ void checkFolderRun(run::Runner& runner, const FolderRunOptions& o) {
   }
 }
 
-run::RunMetrics runToFolder(run::Runner& runner, const FolderRunOptions& o) {
+struct FolderRun::Impl {
+  Impl(run::Runner& r, const FolderRunOptions& o) : runner(r), options(o), folder(o.out_dir) {}
+  run::Runner& runner;
+  FolderRunOptions options;
+  RunFolder folder;
+  ObserverList observers;
+  std::unique_ptr<PlotCollector> collector;
+  std::unique_ptr<VideoObserver> recorder;
+  bool finished{false};
+
+  // the video is closed whatever happened, so that what was recorded stays playable
+  void closeVideo() noexcept {
+    if (!recorder) return;
+    try {
+      recorder->finish();
+    } catch (...) {
+    }
+  }
+};
+
+FolderRun::FolderRun(run::Runner& runner, const FolderRunOptions& o)
+    : impl_(std::make_unique<Impl>(runner, o)) {
+  Impl& f = *impl_;
   const scenario::Scenario& s = runner.scenario();
-  const RunFolder folder(o.out_dir);
   try {
-    folder.prepare();
+    f.folder.prepare();
   } catch (const std::exception& e) {
     throw FolderError(e.what());
   }
 
   // observers: plots and video
   const long long expected_steps = static_cast<long long>(endTime(s, o) / s.control.period) + 1;
-  ObserverList observers;
-  std::unique_ptr<PlotCollector> collector;
   if (o.plots) {
-    collector = std::make_unique<PlotCollector>(expected_steps);
-    observers.add(collector.get());
+    f.collector = std::make_unique<PlotCollector>(expected_steps);
+    f.observers.add(f.collector.get());
   }
-  std::unique_ptr<VideoObserver> recorder;
   if (o.video) {
     try {
-      recorder = std::make_unique<VideoObserver>(runner.worldModel(), videoConfigFor(s),
-                                                 o.out_dir + "/video.mp4",
-                                                 scenario::pathPointsWorld(s), s.trocar.position);
+      f.recorder = std::make_unique<VideoObserver>(runner.worldModel(), videoConfigFor(s),
+                                                   o.out_dir + "/video.mp4",
+                                                   scenario::pathPointsWorld(s), s.trocar.position);
     } catch (const std::exception& e) {
       throw FolderError(e.what());
     }
-    observers.add(recorder.get());
+    f.observers.add(f.recorder.get());
   }
 
   run::RunOptions opt;
@@ -86,19 +105,36 @@ run::RunMetrics runToFolder(run::Runner& runner, const FolderRunOptions& o) {
   opt.progress = o.progress;
   opt.max_sim_time = o.max_time;
   opt.max_steps = o.max_steps;
-  opt.observer = observers.empty() ? nullptr : &observers;
+  opt.observer = f.observers.empty() ? nullptr : &f.observers;
   opt.stop = o.stop;
   opt.rows = o.rows;
   opt.command = o.command;
+  try {
+    runner.start(opt);
+  } catch (...) {
+    f.closeVideo();
+    throw;
+  }
+}
 
+FolderRun::~FolderRun() {
+  if (!impl_->finished) impl_->closeVideo();
+}
+
+bool FolderRun::advance() { return impl_->runner.advance(); }
+
+run::RunMetrics FolderRun::finish() {
+  Impl& f = *impl_;
+  if (f.finished) throw std::logic_error("FolderRun::finish() called twice");
+  f.finished = true;
+  const scenario::Scenario& s = f.runner.scenario();
   run::RunMetrics m;
   try {
-    m = runner.run(opt);
-    // the video is closed whatever happened, so that what was recorded stays playable; an
-    // encoder that failed on its last frames fails the run like one that failed mid-run
-    if (recorder) {
+    m = f.runner.finish();
+    // an encoder that failed on its last frames fails the run like one that failed mid-run
+    if (f.recorder) {
       try {
-        recorder->finish();
+        f.recorder->finish();
       } catch (const std::exception& e) {
         if (m.completed) {
           m.completed = false;
@@ -107,18 +143,20 @@ run::RunMetrics runToFolder(run::Runner& runner, const FolderRunOptions& o) {
         }
       }
     }
-    if (collector) folder.writeFigures(*collector, s);
-    folder.writeResults(s, &m);
+    if (f.collector) f.folder.writeFigures(*f.collector, s);
+    f.folder.writeResults(s, &m);
   } catch (...) {
-    if (recorder) {
-      try {
-        recorder->finish();
-      } catch (...) {
-      }
-    }
+    f.closeVideo();
     throw;
   }
   return m;
+}
+
+run::RunMetrics runToFolder(run::Runner& runner, const FolderRunOptions& o) {
+  FolderRun run(runner, o);
+  while (run.advance()) {
+  }
+  return run.finish();
 }
 
 }  // namespace rcmsim::app

@@ -77,7 +77,7 @@ void checkCsvBudget(const scenario::Scenario& s, double t_end, int dof, double m
   const double steps = std::floor(t_end / s.control.period + 1e-9) + 1.0;
   const double rows = std::ceil(steps / s.output.log_every);
   const double columns = run::TimeseriesWriter::columnCount(dof);
-  // bytes a field: the shipped runs write 15.0 to 16.6 (a shortest round-trip double and its
+  // bytes a field: the shipped runs write 12.9 to 15.6 (a shortest round-trip double and its
   // comma); 17 keeps the estimate above them
   const double bytes = rows * columns * kCsvBytesPerField;
   if (bytes > max_bytes) {

@@ -1,5 +1,8 @@
 #include "rcmsim/app/video_observer.hpp"
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 namespace rcmsim::app {
 
 PoseView::PoseView(sim::MjModelShared model)
@@ -12,6 +15,35 @@ mjData* PoseView::pose(const control::JointVector& q, double t_s) {
   mj_kinematics(model_.get(), d);
   mj_comPos(model_.get(), d);
   mj_camlight(model_.get(), d);
+  return d;
+}
+
+mjData* PoseView::pose(const control::JointVector& q, double t_s,
+                       const std::array<double, 5>& trocar_q, const sim::TrocarMotion& motion) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  for (int i = 0; i < layout_.dof && i < q.size(); ++i) d->qpos[layout_.arm_qpos[i]] = q[i];
+  const int adr[5] = {layout_.trocar_qpos[0], layout_.trocar_qpos[1], layout_.trocar_qpos[2],
+                      layout_.trocar_tilt_qpos[0], layout_.trocar_tilt_qpos[1]};
+  for (int i = 0; i < 5; ++i) {
+    const double v = trocar_q[static_cast<std::size_t>(i)];
+    d->qpos[adr[i]] = std::isfinite(v) ? v : m->qpos0[adr[i]];
+  }
+  // the tissue plate (a mocap body) with the breathing anchor, as the plant moves it
+  if (layout_.tissue_mocap >= 0) {
+    const int b = layout_.tissue_body;
+    const Eigen::Vector3d p0(m->body_pos[3 * b], m->body_pos[3 * b + 1], m->body_pos[3 * b + 2]);
+    const Eigen::Matrix3d R = Eigen::Quaterniond(m->body_quat[4 * b], m->body_quat[4 * b + 1],
+                                                 m->body_quat[4 * b + 2], m->body_quat[4 * b + 3])
+                                  .normalized()
+                                  .toRotationMatrix();
+    const Eigen::Vector3d p = motion.active() ? Eigen::Vector3d(p0 + R * motion.offset_R(t_s)) : p0;
+    for (int i = 0; i < 3; ++i) d->mocap_pos[3 * layout_.tissue_mocap + i] = p[i];
+  }
+  d->time = t_s;
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_camlight(m, d);
   return d;
 }
 

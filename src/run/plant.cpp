@@ -33,6 +33,10 @@ class KinematicWorld final : public Plant {
   Eigen::Vector3d incisionNow() const override { return p_WR_; }
   double trocarForce() const override { return kNaN; }
   double trocarDisplacement() const override { return kNaN; }
+  bool setBodyWrench(int /*body*/, const Eigen::Matrix<double, 6, 1>& /*f_W*/) override {
+    return false;
+  }
+  std::array<double, 5> trocarJoints() const override { return {kNaN, kNaN, kNaN, kNaN, kNaN}; }
 
  private:
   control::KinematicPlant plant_;
@@ -70,6 +74,11 @@ class MujocoWorld final : public Plant {
   Eigen::Vector3d incisionNow() const override { return plant_.p_WIncisionNow(); }
   double trocarForce() const override { return plant_.trocarContactForce(); }
   double trocarDisplacement() const override { return plant_.trocarDisplacement(); }
+  bool setBodyWrench(int body, const Eigen::Matrix<double, 6, 1>& f_W) override {
+    plant_.setBodyWrench(body, f_W);
+    return true;
+  }
+  std::array<double, 5> trocarJoints() const override { return plant_.trocarJoints(); }
   sim::DynamicPlant* dynamic() override { return &plant_; }
 
  private:

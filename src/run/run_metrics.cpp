@@ -165,6 +165,11 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("settle_steps").value(m.settle_steps);
   w.key("admissible").value(m.admissible());
   w.endObject();
+  // pushes from outside the run (a viewer's Ctrl+drag): how many, for how long
+  w.key("perturbation").beginObject();
+  w.key("count").value(m.perturbations);
+  w.key("time_s").value(m.perturbation_time_s);
+  w.endObject();
   w.key("expect").beginObject();
   w.key("checked").value(m.expect_checked);
   w.key("passed").value(m.expect_failures.empty());
@@ -244,6 +249,11 @@ std::string metricsSummary(const RunMetrics& m) {
                 m.max_velocity_ratio, m.max_acceleration_ratio, m.max_jerk_ratio,
                 m.limited_steps);
   s += buf;
+  if (m.perturbations > 0) {
+    std::snprintf(buf, sizeof buf, "  pushed    : %lld push(es) from outside, %.3f s in all\n",
+                  m.perturbations, m.perturbation_time_s);
+    s += buf;
+  }
   if (m.expect_checked) {
     s += m.expect_failures.empty() ? "  expect    : all thresholds passed\n"
                                    : "  expect    : FAILED\n";

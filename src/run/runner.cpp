@@ -68,71 +68,111 @@ void fillTimeseriesRow(const StepSample& sample, TimeseriesRow& row) {
   row.belief_path_error_m =
       c.phase == control::Phase::Approach ? std::numeric_limits<double>::quiet_NaN() : c.path_error_m;
   row.belief_p_WR = sample.belief.p_WR;
+  row.trocar_q = tr.trocar_q;
+  row.perturbation_n = tr.perturbation_n;
 }
 
 Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::MjModelShared world,
                const ControllerFactory& factory, std::shared_ptr<const RobotSetup> robot)
     : sim_(s, model_dir, std::move(world), factory, std::move(robot)) {}
 
+// one pass of a run: its options, CSV, progress line and clock
+struct Runner::Pass {
+  explicit Pass(const RunOptions& o) : opt(o), progress(o.progress) {}
+  RunOptions opt;
+  std::unique_ptr<TimeseriesWriter> csv;
+  ProgressLine progress;
+  TimeseriesRow row;
+  std::chrono::steady_clock::time_point wall_start{};
+  bool over{false};
+};
+
 Runner::~Runner() = default;
 
 RunMetrics Runner::run(const RunOptions& opt) {
+  start(opt);
+  while (advance()) {
+  }
+  return finish();
+}
+
+void Runner::start(const RunOptions& opt) {
   if (ran_) throw std::logic_error("Runner::run() may be called once");
   const scenario::Scenario& s = sim_.scenario();
   checkStepBudget(s, opt.max_sim_time, opt.max_steps);
   ran_ = true;
   sim_.setMaxSimTime(opt.max_sim_time);
-  std::unique_ptr<TimeseriesWriter> csv;
+  pass_ = std::make_unique<Pass>(opt);
   if (!opt.out_dir.empty()) {
-    csv = std::make_unique<TimeseriesWriter>(opt.out_dir + "/timeseries.csv", sim_.robot().arm.dof);
+    pass_->csv = std::make_unique<TimeseriesWriter>(opt.out_dir + "/timeseries.csv", sim_.robot().arm.dof);
   }
-  ProgressLine progress(opt.progress);
-  TimeseriesRow row;
-  const auto wall_start = std::chrono::steady_clock::now();
-  while (!sim_.done()) {
+  pass_->wall_start = std::chrono::steady_clock::now();
+}
+
+bool Runner::advance() {
+  if (!pass_) throw std::logic_error("Runner::advance() before start()");
+  Pass& p = *pass_;
+  if (p.over || sim_.done()) {
+    p.over = true;
+    return false;
+  }
+  const RunOptions& opt = p.opt;
+  // one step; each way out of it ends the pass
+  const auto stepped = [&]() {
     if (opt.stop != nullptr && opt.stop->load(std::memory_order_relaxed) != 0) {
       sim_.abort("interrupted");
-      break;
+      return false;
     }
-    if (opt.command == nullptr) {
-      if (!sim_.step()) break;
-    } else {
-      const Observation& o = sim_.observation();
-      if (sim_.done()) break;  // the plant step to t_k failed
-      const control::JointVector* qd = nullptr;
-      try {
-        qd = &opt.command->command(o);
-      } catch (const std::exception& e) {
-        sim_.abort(std::string("controller failed: ") + e.what());
-        break;
-      }
-      if (!sim_.step(*qd)) break;
+    if (opt.command == nullptr) return sim_.step();
+    const Observation& o = sim_.observation();
+    if (sim_.done()) return false;  // the plant step to t_k failed
+    const control::JointVector* qd = nullptr;
+    try {
+      qd = &opt.command->command(o);
+    } catch (const std::exception& e) {
+      sim_.abort(std::string("controller failed: ") + e.what());
+      return false;
     }
-    const StepSample& sample = sim_.sample();
-    if ((csv || opt.rows) && sample.k % s.output.log_every == 0) {
-      fillTimeseriesRow(sample, row);
-      if (csv) csv->write(row);
-      if (opt.rows) opt.rows->onRow(row);
-    }
-    if (opt.observer) {
-      try {
-        opt.observer->onStep(sample);
-      } catch (const std::exception& e) {
-        // an observer that fails (a video encoder that died) ends the run at once
-        sim_.abort(std::string("output failed: ") + e.what());
-        break;
-      }
-    }
-    if (!sample.stopping) {
-      progress.update(sample.t_s, sim_.endTime(), control::toString(sample.phase()),
-                      sample.truth.rcm_error_m, sample.truth.path_error_m);
+    return sim_.step(*qd);
+  };
+  if (!stepped()) {
+    p.over = true;
+    return false;
+  }
+  const StepSample& sample = sim_.sample();
+  if ((p.csv || opt.rows) && sample.k % sim_.scenario().output.log_every == 0) {
+    fillTimeseriesRow(sample, p.row);
+    if (p.csv) p.csv->write(p.row);
+    if (opt.rows) opt.rows->onRow(p.row);
+  }
+  if (opt.observer) {
+    try {
+      opt.observer->onStep(sample);
+    } catch (const std::exception& e) {
+      // an observer that fails (a video encoder that died) ends the run at once
+      sim_.abort(std::string("output failed: ") + e.what());
+      p.over = true;
+      return false;
     }
   }
-  progress.finish();
+  if (!sample.stopping) {
+    p.progress.update(sample.t_s, sim_.endTime(), control::toString(sample.phase()),
+                      sample.truth.rcm_error_m, sample.truth.path_error_m);
+  }
+  if (sim_.done()) p.over = true;
+  return !p.over;
+}
+
+RunMetrics Runner::finish() {
+  if (!pass_) throw std::logic_error("Runner::finish() before start()");
+  Pass& p = *pass_;
+  if (!sim_.done()) sim_.abort("stopped before its end");
+  p.progress.finish();
   // the CSV's last rows are formatted and flushed by its writer thread: part of the run's time
-  if (csv) csv->finish();
+  if (p.csv) p.csv->finish();
   RunMetrics m = sim_.result();
-  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.wall_start).count();
+  pass_.reset();
   return m;
 }
 

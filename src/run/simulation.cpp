@@ -74,6 +74,10 @@ struct Simulation::Episode {
   double t{0.0};
   long long settle_steps{0};
   long long stop_steps{0};
+  // a push from outside (a viewer's mouse): the wrench the plant applies from the next step
+  Eigen::Matrix<double, 6, 1> push_W{Eigen::Matrix<double, 6, 1>::Zero()};
+  double push_applied_n{0.0};  // N, the force that acted over the last period
+  bool pushed_before{false};   // a force acted over the period before that
   bool wall_started{false};
   Clock::time_point wall_start{}, wall_end{};
   Clock::duration plant_time{0}, controller_time{0};
@@ -245,6 +249,7 @@ bool Simulation::observe() {
   if (e.k >= 0) {
     const auto plant_start = Clock::now();
     e.qd_applied = e.late_qd.push(e.res.qd_cmd);
+    e.push_applied_n = e.push_W.head<3>().norm();
     const sim::StepStatus st = plant_->step(e.qd_applied, e.late_twist.push(e.res.twist_E));
     e.plant_time += Clock::now() - plant_start;
     if (st != sim::StepStatus::kOk) {
@@ -345,6 +350,14 @@ void Simulation::measureTruth(bool by_kinematics) {
       plant_->hasTrocar() ? control::rcmError(plant_->trocarCentreWorld(), tr.p_WT, tr.a_W) : kNaN;
   tr.trocar_force_n = plant_->trocarForce();
   tr.trocar_displacement_m = plant_->trocarDisplacement();
+  tr.trocar_q = plant_->trocarJoints();
+  // a push from outside: the force that acted over the period to t, and each new push counted
+  tr.perturbation_n = e.push_applied_n;
+  if (e.push_applied_n > 0.0) {
+    if (!e.pushed_before) ++e.m.perturbations;
+    e.m.perturbation_time_s += scenario_.control.period;
+  }
+  e.pushed_before = e.push_applied_n > 0.0;
 }
 
 void Simulation::accumulate() {
@@ -416,6 +429,7 @@ bool Simulation::stopStep() {
   const long long max_stop = static_cast<long long>(std::ceil(2.0 / period));
   const auto plant_start = Clock::now();
   e.qd_applied = e.late_qd.push(e.res.qd_cmd);
+  e.push_applied_n = e.push_W.head<3>().norm();
   const sim::StepStatus st = plant_->step(e.qd_applied, e.late_twist.push(e.res.twist_E));
   e.plant_time += Clock::now() - plant_start;
   if (st != sim::StepStatus::kOk) {
@@ -438,6 +452,22 @@ bool Simulation::stopStep() {
   sample_.stopping = true;
   if ((!moving && e.res.qd_cmd.isZero(0.0)) || e.stop_steps >= max_stop) finish();
   return true;
+}
+
+void Simulation::setPerturbation(int body, const Eigen::Matrix<double, 6, 1>& f_W) {
+  if (!plant_->setBodyWrench(body, f_W)) {
+    throw std::invalid_argument(
+        "Simulation: a push needs the MuJoCo world (mode: dynamic); the kinematic plant has no "
+        "bodies to push");
+  }
+  ep_->push_W = f_W;
+}
+
+void Simulation::clearPerturbation() {
+  if (ep_->push_W.isZero(0.0)) return;
+  ep_->push_W.setZero();
+  const int body = 1;  // any valid body: a zero wrench removes every push
+  plant_->setBodyWrench(body, ep_->push_W);
 }
 
 void Simulation::abort(const std::string& reason) {

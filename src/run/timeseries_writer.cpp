@@ -15,6 +15,7 @@ std::string TimeseriesWriter::header(int dof) {
   h += ",trocar_force_n,trocar_displacement_m,status,speed_scale,limited";
   h += ",belief_rcm_error_m,belief_path_error_m,belief_incision_x_m,belief_incision_y_m,"
        "belief_incision_z_m";
+  h += ",trocar_x_m,trocar_y_m,trocar_z_m,trocar_tilt_x_rad,trocar_tilt_y_rad,perturbation_n";
   return h;
 }
 
@@ -30,7 +31,7 @@ std::size_t put(char* buf, std::size_t len, double x) {
 
 }  // namespace
 
-int TimeseriesWriter::columnCount(int dof) { return 20 + 2 * dof; }
+int TimeseriesWriter::columnCount(int dof) { return 26 + 2 * dof; }
 
 int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
   int n = 0;
@@ -52,13 +53,15 @@ int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
   out[n++] = r.belief_rcm_error_m;
   out[n++] = r.belief_path_error_m;
   for (int i = 0; i < 3; ++i) out[n++] = r.belief_p_WR[i];
+  for (double v : r.trocar_q) out[n++] = v;
+  out[n++] = r.perturbation_n;
   return n;
 }
 
 std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
   // one list of the columns: rowValues(); the integers among them (phase, status, limited)
   // are written by to_chars as integers ("1", not "1.0")
-  std::array<double, 20 + 2 * control::kMaxArmDof> v{};
+  std::array<double, 26 + 2 * control::kMaxArmDof> v{};
   const int count = rowValues(r, v.data());
   std::size_t n = 0;
   for (int i = 0; i < count; ++i) n = put(buf, n, v[static_cast<std::size_t>(i)]);

@@ -143,6 +143,24 @@ StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
   return StepStatus::kOk;
 }
 
+void DynamicPlant::setBodyWrench(int body, const Eigen::Matrix<double, 6, 1>& f_W) {
+  const mjModel* m = model_.get();
+  if (body <= 0 || body >= m->nbody) {
+    throw std::invalid_argument("dynamic plant: body id " + std::to_string(body) +
+                                " out of range (1.." + std::to_string(m->nbody - 1) + ")");
+  }
+  if (!f_W.allFinite()) throw std::invalid_argument("dynamic plant: non-finite body wrench");
+  mju_zero(data_->xfrc_applied, 6 * m->nbody);
+  for (int i = 0; i < 6; ++i) data_->xfrc_applied[6 * body + i] = f_W[i];
+}
+
+std::array<double, 5> DynamicPlant::trocarJoints() const {
+  const mjData* d = data_.get();
+  return {d->qpos[layout_.trocar_qpos[0]], d->qpos[layout_.trocar_qpos[1]],
+          d->qpos[layout_.trocar_qpos[2]], d->qpos[layout_.trocar_tilt_qpos[0]],
+          d->qpos[layout_.trocar_tilt_qpos[1]]};
+}
+
 control::JointVector DynamicPlant::q() const {
   control::JointVector q(layout_.dof);
   for (int i = 0; i < layout_.dof; ++i) q[i] = data_->qpos[layout_.arm_qpos[i]];

@@ -48,6 +48,14 @@ WorldLayout resolveWorldLayout(const mjModel* m) {
     L.trocar_qpos[i] = m->jnt_qposadr[j];
     L.trocar_dof[i] = m->jnt_dofadr[j];
   }
+  const char* tilt_joints[2] = {"trocar_tilt_x", "trocar_tilt_y"};
+  for (int i = 0; i < 2; ++i) {
+    const int j = require(m, mjOBJ_JOINT, tilt_joints[i], "joint");
+    if (m->jnt_type[j] != mjJNT_HINGE) {
+      throw WorldError(std::string("world model: ") + tilt_joints[i] + " is not a hinge joint");
+    }
+    L.trocar_tilt_qpos[i] = m->jnt_qposadr[j];
+  }
   L.flange_site = require(m, mjOBJ_SITE, "flange", "site");
   L.tool_tip_site = require(m, mjOBJ_SITE, "tool_tip", "site");
   L.trocar_site = require(m, mjOBJ_SITE, "trocar", "site");

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -369,5 +370,120 @@ TEST(Simulation, AnInsertionOfNoStepLastsExactlyZero) {
   EXPECT_FALSE(std::signbit(m.insertion_duration_s));
 }
 
+
+// Runner::start/advance/finish is run() in steps (what the viewer's frame loop drives): the
+// same bytes
+TEST(Simulation, TheRunnersStepsAreItsRun) {
+  const scenario::Scenario s = load("default.yaml");
+  const auto dir = std::filesystem::temp_directory_path() / ("rcmsim_runner_steps_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "a");
+  std::filesystem::create_directories(dir / "b");
+  RunOptions opt;
+  opt.max_sim_time = 2.0;
+  opt.out_dir = (dir / "a").string();
+  const RunMetrics whole = Runner(s, RCMSIM_MODEL_DIR).run(opt);
+  opt.out_dir = (dir / "b").string();
+  Runner stepped(s, RCMSIM_MODEL_DIR);
+  stepped.start(opt);
+  long long steps = 0;
+  while (stepped.advance()) ++steps;
+  EXPECT_FALSE(stepped.advance());  // over stays over
+  const RunMetrics parts = stepped.finish();
+  EXPECT_EQ(steps + 1, parts.control_steps);  // the last step returns false
+  EXPECT_EQ(test::metricsWithoutWallTimes(whole), test::metricsWithoutWallTimes(parts));
+  const std::string a = readFile((dir / "a/timeseries.csv").string());
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, readFile((dir / "b/timeseries.csv").string()));
+  EXPECT_THROW(stepped.start(opt), std::logic_error);  // one run per Runner
+
+  // finish() before the end aborts the run there, with its CSV complete to that step
+  Runner cut(s, RCMSIM_MODEL_DIR);
+  opt.out_dir = (dir / "b").string();
+  cut.start(opt);
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(cut.advance());
+  const RunMetrics early = cut.finish();
+  EXPECT_FALSE(early.completed);
+  EXPECT_EQ(early.abort_reason, "stopped before its end");
+  EXPECT_EQ(early.control_steps, 100);
+  const std::string b = readFile((dir / "b/timeseries.csv").string());
+  EXPECT_EQ(std::count(b.begin(), b.end(), '\n'), 101);  // header + 100 rows
+  EXPECT_EQ(b, a.substr(0, b.size()));
+  std::filesystem::remove_all(dir);
+}
+
+// a push from outside (the viewer's ctrl+drag): applied to the body, recorded in each sample,
+// counted in the metrics, and gone after reset()
+TEST(Simulation, APushMovesTheArmIsRecordedAndCounted) {
+  const scenario::Scenario s = load("default.yaml");
+  Simulation ref(s, RCMSIM_MODEL_DIR);
+  Simulation sim(s, RCMSIM_MODEL_DIR);
+  const int body = mj_name2id(sim.worldModel().get(), mjOBJ_BODY, "link4");
+  ASSERT_GT(body, 0);
+  const double period = s.control.period;
+  Eigen::Matrix<double, 6, 1> down = Eigen::Matrix<double, 6, 1>::Zero();
+  down[2] = -40.0;  // N, world -z
+  double z_ref = 0.0, z_pushed = 0.0;
+  for (int k = 0; k < 1200; ++k) {
+    if (k == 300) sim.setPerturbation(body, down);
+    if (k == 500) sim.clearPerturbation();
+    if (k == 800) sim.setPerturbation(body, -down);
+    if (k == 850) sim.clearPerturbation();
+    ASSERT_TRUE(ref.step());
+    ASSERT_TRUE(sim.step());
+    const double f = sim.sample().truth.perturbation_n;
+    // a push set before step k acts over the period that ends at step k (the plant's move
+    // to t_k)
+    const bool on = (k >= 300 && k < 500) || (k >= 800 && k < 850);
+    EXPECT_DOUBLE_EQ(f, on ? 40.0 : 0.0) << k;
+    if (k == 500) {
+      z_ref = ref.sample().truth.p_WT.z();
+      z_pushed = sim.sample().truth.p_WT.z();
+    }
+    if (k < 300) {
+      EXPECT_EQ(sim.sample().truth.p_WT, ref.sample().truth.p_WT) << k;
+    }
+  }
+  // pushed down, the tool went down against the servos
+  EXPECT_LT(z_pushed, z_ref - 1e-5) << "ref " << z_ref << " pushed " << z_pushed;
+  const RunMetrics m = sim.result();
+  EXPECT_EQ(m.perturbations, 2);
+  EXPECT_NEAR(m.perturbation_time_s, 250 * period, 1e-9);
+  EXPECT_EQ(ref.result().perturbations, 0);
+  EXPECT_NE(metricsToJson(m).find("\"perturbation\": {\n    \"count\": 2,"), std::string::npos) << metricsToJson(m);
+  // after reset: no push, the reference run to the bit
+  sim.reset();
+  ref.reset();
+  for (int k = 0; k < 400; ++k) {
+    ASSERT_TRUE(ref.step());
+    ASSERT_TRUE(sim.step());
+    ASSERT_EQ(sim.sample().truth.p_WT, ref.sample().truth.p_WT) << k;
+    ASSERT_EQ(sim.sample().truth.perturbation_n, 0.0);
+  }
+}
+
+TEST(Simulation, APushNeedsTheMuJoCoWorldAndAValidBodyAndWrench) {
+  Simulation kin(load("default.yaml", {{"mode", "kinematic"}}), RCMSIM_MODEL_DIR);
+  Eigen::Matrix<double, 6, 1> f = Eigen::Matrix<double, 6, 1>::Zero();
+  f[0] = 1.0;
+  try {
+    kin.setPerturbation(1, f);
+    ADD_FAILURE() << "a push on the kinematic plant was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mode: dynamic"), std::string::npos) << e.what();
+  }
+  Simulation dyn(load("default.yaml"), RCMSIM_MODEL_DIR);
+  const int nbody = dyn.worldModel()->nbody;
+  EXPECT_THROW(dyn.setPerturbation(0, f), std::invalid_argument);      // the world body
+  EXPECT_THROW(dyn.setPerturbation(nbody, f), std::invalid_argument);  // past the last
+  f[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(dyn.setPerturbation(2, f), std::invalid_argument);
+  dyn.clearPerturbation();  // nothing to clear: fine
+  ASSERT_TRUE(dyn.step());
+  EXPECT_EQ(dyn.sample().truth.perturbation_n, 0.0);
+  // the trocar's joints are recorded in dynamic mode, NaN in kinematic mode
+  for (double v : dyn.sample().truth.trocar_q) EXPECT_TRUE(std::isfinite(v));
+  ASSERT_TRUE(kin.step());
+  for (double v : kin.sample().truth.trocar_q) EXPECT_TRUE(std::isnan(v));
+}
 }  // namespace
 }  // namespace rcmsim::run

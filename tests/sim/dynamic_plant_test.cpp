@@ -271,6 +271,37 @@ TEST_F(DynamicPlantTest, TrocarMountObeysHookesLaw) {
   }
 }
 
+// setBodyWrench is the push of a viewer's mouse: on the trocar body it is Hooke's law again,
+// read through trocarJoints() (the replay's columns); zero releases it, reset() removes it
+TEST_F(DynamicPlantTest, ABodyWrenchPushesTheTrocarByHookesLawAndIsRemovedByReset) {
+  WorldConfig cfg;
+  cfg.trocar_stiffness = 500.0;
+  cfg.trocar_damping = 10.0;
+  DynamicPlant p(loadShared(cfg), 0.001);
+  const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
+  const double F = 2.0;  // N, along the trocar frame's y
+  Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
+  w.head<3>() = F * X_WR.linear().col(1);
+  p.setBodyWrench(p.layout().trocar_body, w);
+  for (int s = 0; s < 1500; ++s) ASSERT_EQ(p.step(JointVector::Zero(kTestArmDof)), StepStatus::kOk);
+  const std::array<double, 5> q = p.trocarJoints();
+  EXPECT_NEAR(q[1], F / cfg.trocar_stiffness, 1e-4 * F / cfg.trocar_stiffness);
+  EXPECT_LT(std::abs(q[0]), 0.01 * F / cfg.trocar_stiffness);
+  EXPECT_NEAR(q[1], p.trocarDisplacement(), 0.01 * F / cfg.trocar_stiffness);
+  // released: the spring brings it back
+  p.setBodyWrench(p.layout().trocar_body, Eigen::Matrix<double, 6, 1>::Zero());
+  for (int s = 0; s < 1500; ++s) ASSERT_EQ(p.step(JointVector::Zero(kTestArmDof)), StepStatus::kOk);
+  EXPECT_LT(std::abs(p.trocarJoints()[1]), 1e-3 * F / cfg.trocar_stiffness);
+  // a push, then reset: gone
+  p.setBodyWrench(p.layout().trocar_body, w);
+  p.reset();
+  for (int i = 0; i < 6 * p.model()->nbody; ++i) EXPECT_EQ(p.data()->xfrc_applied[i], 0.0);
+  EXPECT_THROW(p.setBodyWrench(0, w), std::invalid_argument);
+  EXPECT_THROW(p.setBodyWrench(p.model()->nbody, w), std::invalid_argument);
+  w[3] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(p.setBodyWrench(1, w), std::invalid_argument);
+}
+
 // the tool inserted through the trocar and moved sideways pushes the ring; the measured contact
 // force balances the spring and damper forces of the mount
 TEST_F(DynamicPlantTest, ToolPushesTheRingAndContactForceBalancesTheMount) {

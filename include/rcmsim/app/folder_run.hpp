@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,27 @@ class FolderError : public std::runtime_error {
 /// usable (not a file, not a device), gnuplot when plots are asked for, the video's settings, cameras, frame
 /// budget and ffmpeg. Throws with a one-line message.
 void checkFolderRun(run::Runner& runner, const FolderRunOptions& options);
+
+/// One run into its folder, a step at a time (runToFolder() in steps, for a viewer's frame
+/// loop): the constructor prepares the folder (an earlier run's outputs removed), starts the
+/// video and the run (throws FolderError when the folder or the video cannot be set up);
+/// advance() runs one control step (Runner::advance); finish() writes the figures,
+/// metrics.json, report.html and scenario.yaml and returns the metrics (std::runtime_error when
+/// a result file failed). Destroyed without finish(), it leaves no timeseries.csv (the
+/// temporary file is removed) and a closed video.
+class FolderRun {
+ public:
+  FolderRun(run::Runner& runner, const FolderRunOptions& options);
+  ~FolderRun();
+  FolderRun(const FolderRun&) = delete;
+  FolderRun& operator=(const FolderRun&) = delete;
+  bool advance();
+  run::RunMetrics finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Runs `runner` into options.out_dir: prepares the folder (an earlier run's outputs removed),
 /// streams timeseries.csv and the video, then writes the figures, metrics.json, report.html and

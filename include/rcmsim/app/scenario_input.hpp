@@ -33,8 +33,8 @@ void checkVideoBudget(const scenario::Scenario& s, double t_end);
 
 /// The largest timeseries.csv a run writes unless told otherwise (--max-csv-bytes): 2 GB.
 constexpr double kDefaultMaxCsvBytes = 2e9;
-/// bytes a timeseries.csv field is estimated at (checkCsvBudget): the shipped runs write 15.0 to
-/// 16.6 a field
+/// bytes a timeseries.csv field is estimated at (checkCsvBudget): the shipped runs write 12.9 to
+/// 15.6 a field (40 columns, measured 2026-12-18)
 constexpr double kCsvBytesPerField = 17.0;
 
 /// Throws scenario::ScenarioError naming output.log_every when the timeseries.csv of a run of

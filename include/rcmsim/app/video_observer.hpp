@@ -7,6 +7,7 @@
 #include "rcmsim/render/video_recorder.hpp"
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/sim/mujoco_ptr.hpp"
+#include "rcmsim/sim/trocar_motion.hpp"
 #include "rcmsim/sim/world_layout.hpp"
 
 namespace rcmsim::app {
@@ -20,6 +21,11 @@ class PoseView {
   explicit PoseView(sim::MjModelShared model);
   /// Poses the arm at q (rad) with the trocar at rest and returns the data.
   mjData* pose(const control::JointVector& q, double t_s);
+  /// Poses the arm at q (rad), the trocar's joints at trocar_q (m, m, m, rad, rad: a replay's
+  /// recorded ones; NaN ones left at rest) and the tissue plate where `motion` has its anchor at
+  /// t_s (a breathing mount), and returns the data.
+  mjData* pose(const control::JointVector& q, double t_s, const std::array<double, 5>& trocar_q,
+               const sim::TrocarMotion& motion);
 
  private:
   sim::MjModelShared model_;

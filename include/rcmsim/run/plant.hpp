@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -40,6 +41,13 @@ class Plant {
   virtual double trocarForce() const = 0;
   /// m, the trocar's displacement from its (moving) anchor (NaN without a trocar body).
   virtual double trocarDisplacement() const = 0;
+  /// Pushes body `body` with the wrench f_W (N, N m, world, at its centre of mass) from the
+  /// next step on (zero: released); false, and nothing done, for a world without bodies to push
+  /// (the kinematic plant). Throws as sim::DynamicPlant::setBodyWrench.
+  virtual bool setBodyWrench(int body, const Eigen::Matrix<double, 6, 1>& f_W) = 0;
+  /// The trocar's joints (m, m, m, rad, rad: sim::DynamicPlant::trocarJoints); NaN without a
+  /// trocar body.
+  virtual std::array<double, 5> trocarJoints() const = 0;
   /// The MuJoCo plant, for observers that render it; nullptr for the kinematic plant.
   virtual sim::DynamicPlant* dynamic() { return nullptr; }
 };

@@ -61,6 +61,8 @@ struct RunMetrics {
   double max_jerk_ratio{0.0};          ///< 1, max |j| / limit, j = (a_k - a_k-1) / period
   long long limited_steps{0};          ///< steps where the safety net changed the command
   long long stop_steps{0};             ///< steps of the controlled stop after an abort
+  long long perturbations{0};          ///< pushes from outside (a viewer's Ctrl+drag)
+  double perturbation_time_s{0.0};     ///< s, time under a push
   long long settle_steps{0};           ///< steps after the path's end that fade its motion out
   /// All three ratios <= 1.
   bool admissible() const {

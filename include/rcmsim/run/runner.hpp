@@ -65,8 +65,19 @@ class Runner {
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
-  /// Runs the scenario and returns its metrics (expect already evaluated).
+  /// Runs the scenario and returns its metrics (expect already evaluated): start(), advance()
+  /// until it returns false, finish().
   RunMetrics run(const RunOptions& options);
+
+  /// run() one step at a time, for a loop that is not the runner's (a viewer's frame loop):
+  /// start() checks the step budget and opens the CSV (std::logic_error on a second run);
+  /// advance() runs one control step with its CSV row and observer, and returns false once the
+  /// run is over (the simulation done, stopped, an observer failed); finish() ends the run
+  /// (one not over is aborted with abort_reason "stopped before its end"), closes the CSV and
+  /// returns the metrics. The same steps give the same bytes as run().
+  void start(const RunOptions& options);
+  bool advance();
+  RunMetrics finish();
 
   /// The simulation it steps.
   Simulation& simulation() { return sim_; }
@@ -84,8 +95,10 @@ class Runner {
   const RobotSetup& robot() const { return sim_.robot(); }
 
  private:
+  struct Pass;
   Simulation sim_;
   bool ran_{false};
+  std::unique_ptr<Pass> pass_;
 };
 
 /// The CSV row of a step (timeseries.csv, docs/outputs.md): the truth's errors and poses, the

@@ -91,6 +91,15 @@ class Simulation {
   bool hasSample() const;
   /// True when the episode has ended (see the class comment).
   bool done() const;
+  /// Pushes body `body` of the world model (a mjModel body id) with the wrench f_W (force N,
+  /// then torque N m, world frame, at the body's centre of mass) over every following step until
+  /// changed or cleared: a viewer's mouse push (mjv_applyPerturbForce). Each sample records the
+  /// force that acted over its period (Truth::perturbation_n), and the metrics count the pushes.
+  /// std::invalid_argument in kinematic mode, for a body id out of range or a non-finite wrench.
+  /// reset() clears it.
+  void setPerturbation(int body, const Eigen::Matrix<double, 6, 1>& f_W);
+  /// Ends the push (no-op without one).
+  void clearPerturbation();
   /// Ends the episode now, after the last sample, with abort_reason `reason` (an observer that
   /// failed, an interrupt, a closed window); there is no controlled stop.
   void abort(const std::string& reason);

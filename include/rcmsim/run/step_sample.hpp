@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 #include "rcmsim/control/controller.hpp"
 #include "rcmsim/sim/dynamic_plant.hpp"
 
@@ -34,6 +36,10 @@ struct Truth {
   double trocar_force_n{0.0};      ///< N, tool on trocar ring (NaN: kinematic)
   double trocar_displacement_m{0.0};  ///< m, trocar from its anchor (NaN: kinematic)
   double incision_estimate_error_m{0.0};  ///< m, |belief p_WR - true p_WR|
+  /// the trocar's joints trocar_x, _y, _z (m) and tilt_x, _y (rad), what a replay poses it by
+  /// (NaN: kinematic)
+  std::array<double, 5> trocar_q{};
+  double perturbation_n{0.0};  ///< N, an outside push's force over the last period (0: none)
 };
 
 /// One control step k at t_s = k * control.period, after the controller and before the plant

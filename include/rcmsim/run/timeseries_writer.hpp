@@ -35,6 +35,9 @@ struct TimeseriesRow {
   double belief_rcm_error_m{0.0};     ///< m, its incision estimate to the axis from its joints
   double belief_path_error_m{0.0};    ///< m, its path projection's distance (NaN in approach)
   Eigen::Vector3d belief_p_WR{Eigen::Vector3d::Zero()};  ///< m, world: its incision estimate
+  /// the trocar's joints: trocar_x, _y, _z (m) and tilt_x, _y (rad) (NaN in kinematic mode)
+  std::array<double, 5> trocar_q{};
+  double perturbation_n{0.0};         ///< N, a push from outside over the last period
 };
 
 /// Writes "<dir>/timeseries.csv" through an AtomicFile: the file gets its final name on

@@ -70,6 +70,15 @@ class DynamicPlant {
   /// actuators' ctrlrange) and returns the state check after the last physics step.
   StepStatus step(const control::JointVector& qd_cmd);
 
+  /// Applies the wrench f_W (force N, then torque N m, world frame, at the body's centre of
+  /// mass: MuJoCo's xfrc_applied) to body `body` in every physics step from now on, and removes
+  /// any other body's; a zero wrench removes it. std::invalid_argument for a body id out of
+  /// range (the world body 0 included) or a non-finite wrench. reset() removes it.
+  void setBodyWrench(int body, const Eigen::Matrix<double, 6, 1>& f_W);
+  /// The trocar's joints: trocar_x, trocar_y, trocar_z (m, from rest in the trocar frame),
+  /// trocar_tilt_x, trocar_tilt_y (rad).
+  std::array<double, 5> trocarJoints() const;
+
   /// Returns the arm joint angles (rad).
   control::JointVector q() const;
   /// Returns the arm joint velocities (rad/s).

@@ -18,6 +18,7 @@ struct WorldLayout {
   std::array<int, control::kMaxArmDof> arm_joint{};  ///< joint ids, base to tip
   std::array<int, 3> trocar_qpos{};              ///< qpos addresses of trocar_x, trocar_y, trocar_z
   std::array<int, 3> trocar_dof{};               ///< dof addresses of trocar_x, trocar_y, trocar_z
+  std::array<int, 2> trocar_tilt_qpos{};         ///< qpos addresses of trocar_tilt_x, trocar_tilt_y
   int flange_site{-1};                           ///< site "flange"
   int tool_tip_site{-1};                         ///< site "tool_tip"
   int trocar_site{-1};                           ///< site "trocar" (moves with the ring)
