@@ -8,6 +8,7 @@ add_subdirectory(plot)
 add_subdirectory(cluster)
 add_subdirectory(app)
 add_subdirectory(cli)
+add_subdirectory(viewer)
 add_subdirectory(install)
 
 # the benchmark tables in docs/*.md (tools/bench_figures.py --write regenerates them; timings

@@ -7,18 +7,21 @@
 #   headless in report_page_test; slurm-wlm, munge and parallel, for the cluster tests that run
 #   docs/sweeps.md's recipes (each test is skipped, saying so, without its packages);
 #   python3-pytest and python3-matplotlib, for the Python package's tests and examples; procps
-#   (ps, pgrep), with which a hardening test finds ffmpeg's process group.
-# pybind11-dev, python3-dev and python3-numpy build the Python package (docs/python.md).
+#   (ps, pgrep), with which a hardening test finds ffmpeg's process group; xvfb, xauth and
+#   xdotool, with which the viewer's tests (ctest -L gui) drive its window on a virtual display
+#   (xvfb-run also runs `rcmsim view` on a machine without a screen).
+# pybind11-dev, python3-dev and python3-numpy build the Python package (docs/python.md);
+# libglfw3-dev (and Mesa's GLX driver, libgl1-mesa-dri) the viewer, rcmsim-view (docs/viewer.md).
 set -eu
 
 PACKAGES="build-essential cmake pkg-config git
 libmujoco-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev libosmesa6-dev liblodepng-dev
 libgtest-dev googletest libbenchmark-dev ffmpeg python3 gnuplot-nox fonts-dejavu-core
-pybind11-dev python3-dev python3-numpy"
+pybind11-dev python3-dev python3-numpy libglfw3-dev libgl1-mesa-dri"
 for arg in "$@"; do
   case "$arg" in
     --fuzz) PACKAGES="$PACKAGES clang libclang-rt-14-dev" ;;
-    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel python3-pytest python3-matplotlib procps" ;;
+    --tests) PACKAGES="$PACKAGES chromium slurm-wlm munge parallel python3-pytest python3-matplotlib procps xvfb xauth xdotool" ;;
     *) echo "install-deps: unknown option $arg (expected --fuzz or --tests)" >&2; exit 1 ;;
   esac
 done

@@ -45,6 +45,23 @@ const CommandSpec kCommands[] = {
      "      summary, and no progress bar; warnings and errors still go to stderr.\n",
      runCommand,
      {{"--quiet", "--video", "--no-plots", "--no-video"}, {"--out", "--max-time", "--max-steps", "--max-csv-bytes", "--model-dir"}, {"--param"}, {"--model-dir"}}},
+    {"view",
+     "  rcmsim view SCENARIO.yaml [--param KEY=VALUE]... [--speed X|max] [--out DIR] [--paused]\n"
+     "                            [--max-time SECONDS] [--size WxH] [--close-at-end] [--no-plots]\n"
+     "  rcmsim view RUN_DIR [--at SECONDS] [--speed X|max] [--paused] [--size WxH] [--close-at-end]\n"
+     "                      [--video-frame]\n",
+     "      Opens a window (docs/viewer.md). On a scenario: runs it live, paced to real time times\n"
+     "      --speed (max: as fast as it steps); space pauses, right arrow steps one period, backspace\n"
+     "      restarts, double-click selects a body and ctrl+drag pushes it, h lists every key. The\n"
+     "      run writes its outputs as `run` does (no video) to DIR (default runs/<name>/); closing\n"
+     "      the window ends it there, outputs marked `abort_reason: closed` (exit 3). On a run\n"
+     "      folder (scenario.yaml, timeseries.csv): replays it, nothing simulated; arrows and the\n"
+     "      time bar seek, --at starts paused at that instant, --video-frame draws the frame that\n"
+     "      `render --at` draws. s writes a screenshot PNG into DIR (or RUN_DIR). Without a display\n"
+     "      it exits 1: use X forwarding (ssh -X), xvfb-run, or `run --video`. Needs rcmsim-view,\n"
+     "      built beside rcmsim when libglfw3-dev is installed.\n",
+     viewCommand,
+     {{"--paused", "--close-at-end", "--video-frame", "--no-plots"}, {"--out", "--speed", "--max-time", "--size", "--at", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"validate",
      "  rcmsim validate SCENARIO.yaml [--param KEY=VALUE]... [--max-steps N]\n",
      "      Checks a scenario (keys, types, ranges, path, joint limits, reach) without running it.\n",

@@ -21,7 +21,7 @@ std::set<std::string> optionTokens(const std::string& text) {
 }
 
 TEST(CommandTable, EachHelpDocumentsExactlyTheOptionsItsCommandAccepts) {
-  ASSERT_EQ(commandNames().size(), 11u);
+  ASSERT_EQ(commandNames().size(), 12u);
   for (const std::string& name : commandNames()) {
     SCOPED_TRACE(name);
     const CommandOptions& o = commandOptions(name);

@@ -33,6 +33,9 @@ ParsedArgs parseCommandArgs(const std::string& command, const Args& args);
 
 /// `rcmsim run SCENARIO [options]`: runs a scenario and writes its outputs. Returns the exit status.
 int runCommand(const Args& args);
+/// `rcmsim view SCENARIO|RUN_DIR [options]`: the live viewer or a replay, in the rcmsim-view
+/// executable beside this one (which links GLFW); this checks the arguments and starts it.
+int viewCommand(const Args& args);
 /// `rcmsim validate SCENARIO [--param K=V]...`: checks a scenario without running it.
 int validateCommand(const Args& args);
 /// `rcmsim render SCENARIO --at T --out FILE.png`: one frame at sim time T.
