@@ -52,14 +52,14 @@ const CommandSpec kCommands[] = {
      "                      [--video-frame]\n",
      "      Opens a window (docs/viewer.md). On a scenario: runs it live, paced to real time times\n"
      "      --speed (max: as fast as it steps); space pauses, right arrow steps one period, backspace\n"
-     "      restarts, double-click selects a body and ctrl+drag pushes it, h lists every key. The\n"
-     "      run writes its outputs as `run` does (no video) to DIR (default runs/<name>/); closing\n"
-     "      the window ends it there, outputs marked `abort_reason: closed` (exit 3). On a run\n"
-     "      folder (scenario.yaml, timeseries.csv): replays it, nothing simulated; arrows and the\n"
-     "      time bar seek, --at starts paused at that instant, --video-frame draws the frame that\n"
-     "      `render --at` draws. s writes a screenshot PNG into DIR (or RUN_DIR). Without a display\n"
-     "      it exits 1: use X forwarding (ssh -X), xvfb-run, or `run --video`. Needs rcmsim-view,\n"
-     "      built beside rcmsim when libglfw3-dev is installed.\n",
+     "      restarts, double-click selects a body and ctrl+drag pushes it, t shows the trocar frame,\n"
+     "      h lists every key. The run writes its outputs as `run` does (no video) to DIR (default\n"
+     "      runs/<name>/); closing the window ends it there, outputs marked `abort_reason: closed`\n"
+     "      (exit 3). On a run folder (scenario.yaml, timeseries.csv): replays it, nothing\n"
+     "      simulated; arrows and the time bar seek, --at starts paused at that instant,\n"
+     "      --video-frame draws the frame that `render --at` draws. s writes a screenshot PNG into\n"
+     "      DIR (or RUN_DIR). Without a display it exits 1: use X forwarding (ssh -X), xvfb-run,\n"
+     "      or `run --video`. Needs rcmsim-view, built beside rcmsim when libglfw3-dev is installed.\n",
      viewCommand,
      {{"--paused", "--close-at-end", "--video-frame", "--no-plots"}, {"--out", "--speed", "--max-time", "--size", "--at", "--model-dir"}, {"--param"}, {"--model-dir"}}},
     {"validate",

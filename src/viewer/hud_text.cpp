@@ -60,19 +60,19 @@ void formatHud(const HudValues& v, char* labels, std::size_t labels_size, char* 
 }
 
 const char* helpLabels(bool replay) {
-  return replay ? "space\nleft / right\nshift+left/right\ntime bar\n+ / -\nc\nf\nh\ns\n"
+  return replay ? "space\nleft / right\nshift+left/right\ntime bar\n+ / -\nc\nf\nt\nh\ns\n"
                   "left drag\nright drag\nscroll\nclose window"
-                : "space\nright\nbackspace\n+ / -\nc\nf\nh\ns\nleft drag\nright drag\nscroll\n"
+                : "space\nright\nbackspace\n+ / -\nc\nf\nt\nh\ns\nleft drag\nright drag\nscroll\n"
                   "double-click\nctrl+drag\nclose window";
 }
 
 const char* helpValues(bool replay) {
   return replay ? "play / pause\nseek one logged row\nseek 1 s\nclick or drag: seek\nspeed x2 / /2\n"
-                  "next camera\ncontact forces\nthis help\nscreenshot PNG\norbit\npan\nzoom\n"
-                  "quit"
+                  "next camera\ncontact forces\nsite frames\nthis help\nscreenshot PNG\norbit\npan\n"
+                  "zoom\nquit"
                 : "pause / resume\nstep one control period (paused)\nrestart\nspeed x2 / /2\n"
-                  "next camera\ncontact forces\nthis help\nscreenshot PNG\norbit\npan\nzoom\n"
-                  "select a body\npush the selected body\nend the run (outputs marked closed)";
+                  "next camera\ncontact forces\nsite frames\nthis help\nscreenshot PNG\norbit\npan\n"
+                  "zoom\nselect a body\npush the selected body\nend the run (outputs marked closed)";
 }
 
 }  // namespace rcmsim::viewer

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/app/video_observer.hpp"
@@ -18,6 +19,14 @@ namespace {
 constexpr double kMaxFps = 60.0;          // frames drawn per second at most
 constexpr double kDoubleClickS = 0.35;    // s between the clicks of a double-click
 constexpr int kBarHeight = 22;            // px, the replay's time bar
+
+sim::MjModelPtr displayModel(const mjModel* m) {
+  sim::MjModelPtr copy(mj_copyModel(nullptr, m));
+  if (!copy) throw std::runtime_error("cannot copy the world model for the window");
+  copy->vis.scale.framelength *= 0.25f;  // MuJoCo's default frames span the tool and the plate
+  copy->vis.scale.framewidth *= 0.4f;
+  return copy;
+}
 
 render::FrameLayout layoutFor(const ViewSource& s, const ViewOptions& o) {
   render::FrameLayout l;
@@ -33,12 +42,13 @@ render::FrameLayout layoutFor(const ViewSource& s, const ViewOptions& o) {
 ViewerApp::ViewerApp(ViewSource& source, const ViewOptions& o)
     : src_(source),
       o_(o),
-      window_(source.model(), o.width, o.height,
+      model_(displayModel(source.model())),
+      window_(model_.get(), o.width, o.height,
               std::string("rcmsim view: ") + source.scenario().name + (source.replay() ? " (replay)" : ""),
               // llvmpipe draws 1280x720 at about 35 frames/s without multisampling, 16 with 4x;
               // the frame `render --at` draws is the video's, multisampled as its model says
               o.video_frame ? source.model()->vis.quality.offsamples : 0),
-      drawer_(source.model()) {
+      drawer_(model_.get()) {
   drawer_.setLayout(layoutFor(source, o));
   window_.setListener(this);
 }
@@ -95,7 +105,7 @@ void ViewerApp::draw() {
     drawer_.draw(d, view, con, &src_.decor(), nullptr, &src_.figure());
     HudValues h;
     src_.hud(h);
-    if (drawer_.perturb().select > 0) h.selected = mj_id2name(src_.model(), mjOBJ_BODY, drawer_.perturb().select);
+    if (drawer_.perturb().select > 0) h.selected = mj_id2name(model_.get(), mjOBJ_BODY, drawer_.perturb().select);
     if (h.selected == nullptr) h.selected = "";
     formatHud(h, labels_, sizeof labels_, values_, sizeof values_);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels_, values_, con);
@@ -150,7 +160,7 @@ void ViewerApp::screenshot() {
 
 void ViewerApp::cycleCamera() {
   // the scenario's camera, then free, then every camera of the model
-  const mjModel* m = src_.model();
+  const mjModel* m = model_.get();
   camera_ = camera_ + 1 >= m->ncam ? -1 : camera_ + 1;
   if (camera_ < -1) camera_ = -1;
   render::FrameLayout l = layoutFor(src_, o_);
@@ -189,7 +199,7 @@ void ViewerApp::freeCameraFromCurrent() {
 
 void ViewerApp::selectAt(double x, double y) {
   const mjrRect vp = window_.viewport();
-  const mjModel* m = src_.model();
+  const mjModel* m = model_.get();
   mjData* d = src_.data();
   mjtNum selpnt[3];
   int geom = -1, skin = -1;
@@ -260,6 +270,13 @@ void ViewerApp::onChar(unsigned c) {
       forces_ = !forces_;
       std::printf("view: contact forces %s\n", forces_ ? "shown" : "hidden");
       break;
+    case 't':
+      // the sites' frames: the trocar frame (+z the tissue normal), the incision, the tool tip
+      // and the flange
+      site_frames_ = !site_frames_;
+      drawer_.option().frame = site_frames_ ? mjFRAME_SITE : mjFRAME_NONE;
+      std::printf("view: site frames %s\n", site_frames_ ? "shown" : "hidden");
+      break;
     default: return;
   }
   std::fflush(stdout);
@@ -296,7 +313,7 @@ void ViewerApp::onButton(int button, int action, int mods, double x, double y) {
     if (p.select <= 0) {
       std::printf("view: nothing selected to push (double-click a body first)\n");
     } else {
-      mjv_initPerturb(src_.model(), src_.data(), &drawer_.scene(), &p);
+      mjv_initPerturb(model_.get(), src_.data(), &drawer_.scene(), &p);
       p.active = mjPERT_TRANSLATE;
       std::string why;
       if (src_.push(&p, why)) {
@@ -337,7 +354,7 @@ void ViewerApp::onCursor(double x, double y) {
   const bool shift = window_.keyDown(GLFW_KEY_LEFT_SHIFT) || window_.keyDown(GLFW_KEY_RIGHT_SHIFT);
   const double h = std::max(1, vp.height);
   if (pushing_) {
-    mjv_movePerturb(src_.model(), src_.data(), shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V, dx / h, dy / h,
+    mjv_movePerturb(model_.get(), src_.data(), shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V, dx / h, dy / h,
                     &drawer_.scene(), &drawer_.perturb());
     return;
   }
@@ -350,12 +367,12 @@ void ViewerApp::onCursor(double x, double y) {
     action = mjMOUSE_ZOOM;
   }
   freeCameraFromCurrent();
-  mjv_moveCamera(src_.model(), action, dx / h, dy / h, &drawer_.scene(), &drawer_.mainCamera());
+  mjv_moveCamera(model_.get(), action, dx / h, dy / h, &drawer_.scene(), &drawer_.mainCamera());
 }
 
 void ViewerApp::onScroll(double dy) {
   freeCameraFromCurrent();
-  mjv_moveCamera(src_.model(), mjMOUSE_ZOOM, 0.0, -0.05 * dy, &drawer_.scene(), &drawer_.mainCamera());
+  mjv_moveCamera(model_.get(), mjMOUSE_ZOOM, 0.0, -0.05 * dy, &drawer_.scene(), &drawer_.mainCamera());
 }
 
 }  // namespace rcmsim::viewer

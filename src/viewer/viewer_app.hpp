@@ -7,6 +7,7 @@
 
 #include "glfw_window.hpp"
 #include "rcmsim/render/scene_drawer.hpp"
+#include "rcmsim/sim/mujoco_ptr.hpp"
 #include "view_source.hpp"
 
 namespace rcmsim::viewer {
@@ -37,12 +38,16 @@ class ViewerApp final : public InputListener {
 
   ViewSource& src_;
   ViewOptions o_;
+  // the window's copy of the world model: the same bodies (it draws the source's mjData), with
+  // its site frames drawn small enough to see the scene through them
+  sim::MjModelPtr model_;
   GlfwWindow window_;
   render::SceneDrawer drawer_;
   std::vector<unsigned char> rgb_;
   int camera_{-2};  // -1 free, >= 0 a model camera, -2 the scenario's (output.camera)
   bool help_{false};
   bool forces_{false};
+  bool site_frames_{false};
   bool screenshot_due_{false};
   // the mouse
   bool left_{false}, right_{false}, middle_{false};

@@ -84,7 +84,7 @@ TEST(HudText, TheHelpListsEveryKeyOfItsMode) {
     const auto l = lines(helpLabels(replay)), v = lines(helpValues(replay));
     EXPECT_EQ(l.size(), v.size()) << replay;
     const std::string all = helpLabels(replay);
-    for (const char* key : {"space", "+ / -", "c", "f", "h", "s", "close window"}) {
+    for (const char* key : {"space", "+ / -", "c", "f", "t", "h", "s", "close window"}) {
       EXPECT_NE(all.find(key), std::string::npos) << key;
     }
     EXPECT_EQ(all.find("ctrl+drag") != std::string::npos, !replay);

@@ -265,6 +265,32 @@ def case_opens_and_draws(display, work):
     d = max(abs(a[i] - e[i]) for i in range(3))
     print("arm (%s) at (%d, %d): %s; nothing at (%d, %d): %s" % (name, ax, ay, tuple(a), ex, ey, tuple(e)))
     check(d > 40, "the arm's pixel %s is the background's %s" % (tuple(a), tuple(e)))
+    # running a moment: the HUD's text (top left), the live figure's RCM curve (orange, top
+    # right) and the reference path (green, through the translucent tissue plate) are drawn
+    v.key("space")
+    time.sleep(1.5)
+    v.key("space")
+    v.wait(r"^view: paused at t = ")
+    img, t = v.screenshot()
+    w, h = img[0], img[1]
+
+    def count(pred, region):
+        x0, y0, x1, y1 = region
+        n = 0
+        for y in range(y0, y1):
+            row = img[2][3 * (y * w + x0):3 * (y * w + x1)]
+            for k in range(0, len(row), 3):
+                n += pred(row[k], row[k + 1], row[k + 2])
+        return n
+    hud = count(lambda r, g, b: r > 180 and g > 180 and b > 180, (0, 0, int(0.2 * w), int(0.42 * h)))
+    figure = count(lambda r, g, b: r > 200 and 80 < g < 170 and b < 80, (int(0.6 * w), 0, w, int(0.4 * h)))
+    figure_elsewhere = count(lambda r, g, b: r > 200 and 80 < g < 170 and b < 80, (0, int(0.45 * h), int(0.6 * w), h))
+    path = count(lambda r, g, b: g > r + 20 and g > b + 40, (0, int(0.4 * h), w, h))
+    print("at t = %g s: HUD text %d px, figure curve %d px (%d outside it), path %d px" %
+          (t, hud, figure, figure_elsewhere, path))
+    check(hud > 500, "no HUD text in the top left")
+    check(figure > 100 and figure_elsewhere == 0, "no live figure curve in the top right")
+    check(path > 20, "no reference path drawn")
     code, err = v.close()
     check(code == 3, "closing a paused run: exit %d, expected 3 (closed before its end): %s" % (code, err))
 
