@@ -118,7 +118,11 @@ FolderRun::FolderRun(run::Runner& runner, const FolderRunOptions& o)
 }
 
 FolderRun::~FolderRun() {
-  if (!impl_->finished) impl_->closeVideo();
+  if (impl_->finished) return;
+  // unfinished: the run is dropped (no timeseries.csv, the runner keeps no pointer to the
+  // observers that go with this object) and the video closed
+  impl_->runner.abandon();
+  impl_->closeVideo();
 }
 
 bool FolderRun::advance() { return impl_->runner.advance(); }

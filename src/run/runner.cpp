@@ -163,6 +163,8 @@ bool Runner::advance() {
   return !p.over;
 }
 
+void Runner::abandon() { pass_.reset(); }
+
 RunMetrics Runner::finish() {
   if (!pass_) throw std::logic_error("Runner::finish() before start()");
   Pass& p = *pass_;

@@ -77,6 +77,7 @@ struct Simulation::Episode {
   // a push from outside (a viewer's mouse): the wrench the plant applies from the next step
   Eigen::Matrix<double, 6, 1> push_W{Eigen::Matrix<double, 6, 1>::Zero()};
   double push_applied_n{0.0};  // N, the force that acted over the last period
+  bool push_applied{false};    // a wrench (force or torque) acted over it
   bool pushed_before{false};   // a force acted over the period before that
   bool wall_started{false};
   Clock::time_point wall_start{}, wall_end{};
@@ -250,6 +251,7 @@ bool Simulation::observe() {
     const auto plant_start = Clock::now();
     e.qd_applied = e.late_qd.push(e.res.qd_cmd);
     e.push_applied_n = e.push_W.head<3>().norm();
+    e.push_applied = !e.push_W.isZero(0.0);
     const sim::StepStatus st = plant_->step(e.qd_applied, e.late_twist.push(e.res.twist_E));
     e.plant_time += Clock::now() - plant_start;
     if (st != sim::StepStatus::kOk) {
@@ -353,11 +355,11 @@ void Simulation::measureTruth(bool by_kinematics) {
   tr.trocar_q = plant_->trocarJoints();
   // a push from outside: the force that acted over the period to t, and each new push counted
   tr.perturbation_n = e.push_applied_n;
-  if (e.push_applied_n > 0.0) {
+  if (e.push_applied) {
     if (!e.pushed_before) ++e.m.perturbations;
     e.m.perturbation_time_s += scenario_.control.period;
   }
-  e.pushed_before = e.push_applied_n > 0.0;
+  e.pushed_before = e.push_applied;
 }
 
 void Simulation::accumulate() {
@@ -430,6 +432,7 @@ bool Simulation::stopStep() {
   const auto plant_start = Clock::now();
   e.qd_applied = e.late_qd.push(e.res.qd_cmd);
   e.push_applied_n = e.push_W.head<3>().norm();
+  e.push_applied = !e.push_W.isZero(0.0);
   const sim::StepStatus st = plant_->step(e.qd_applied, e.late_twist.push(e.res.twist_E));
   e.plant_time += Clock::now() - plant_start;
   if (st != sim::StepStatus::kOk) {

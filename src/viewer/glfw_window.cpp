@@ -35,7 +35,7 @@ GlfwWindow::GlfwWindow(const mjModel* m, int width, int height, const std::strin
   if (window_ == nullptr) {
     const std::string why = g_last_error;
     glfwTerminate();
-    throw std::runtime_error("cannot open an OpenGL window: " + why);
+    throw NoDisplay("no OpenGL window on this display (" + why + "): use rcmsim run --video");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);  // pacing is the frame loop's, not the display's

@@ -34,8 +34,8 @@ class GlfwWindow {
  public:
   /// Starts GLFW on the display; throws NoDisplay without one (DISPLAY unset, no X server).
   static void requireDisplay();
-  /// Opens a width x height window titled `title`; throws NoDisplay without a display and
-  /// std::runtime_error when GLFW or OpenGL fail otherwise.
+  /// Opens a width x height window titled `title`; throws NoDisplay without a display or
+  /// without OpenGL on it.
   GlfwWindow(const mjModel* m, int width, int height, const std::string& title, int samples = 0);
   ~GlfwWindow();
   GlfwWindow(const GlfwWindow&) = delete;

@@ -24,8 +24,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kStepBudgetS = 0.030;  // wall time of control steps between two frames at most
 constexpr double kMaxLagS = 0.25;       // s of simulated time the run may owe the clock
-constexpr double kFigureFps = 30.0;
-constexpr double kMaxPushN = 50.0;      // N, the largest push of the mouse (docs/viewer.md)     // the live figure's samples per simulated second (as the video's)
+constexpr double kFigureFps = 30.0;     // the live figure's samples per simulated second (the video's)
+constexpr double kMaxPushN = 50.0;      // N, the largest push of the mouse (docs/viewer.md)
 
 class LiveSource final : public ViewSource {
  public:
@@ -50,7 +50,6 @@ class LiveSource final : public ViewSource {
     if (o.video_frame) decor_.setVisible(true, false, true);  // as `rcmsim render --at`: no trace
     pacer_.setSpeed(o.speed);
     paused_ = o.paused;
-    begin();
     std::printf("view: live %s (%s, %s mode) at speed %s, outputs to %s/\n", o.target.c_str(),
                 s_.name.c_str(), scenario::toString(s_.mode), speedText(o.speed).c_str(), fo_.out_dir.c_str());
   }
@@ -59,6 +58,9 @@ class LiveSource final : public ViewSource {
   const scenario::Scenario& scenario() const override { return s_; }
 
   void start(double wall_s) override {
+    // the folder is prepared (an earlier run's outputs removed) only once the window is open
+    folder_ = std::make_unique<app::FolderRun>(*runner_, fo_);
+    begin();
     pacer_.sync(wall_s, lastStepTime());
     rate_wall0_ = wall_s;
   }
@@ -149,9 +151,26 @@ class LiveSource final : public ViewSource {
   }
 
   void restart(double wall_s) override {
-    folder_.reset();
-    runner_ = std::make_unique<run::Runner>(s_, o_.model_dir, world_, run::ControllerFactory{}, robot_);
+    // the new run is built before the old one goes: a restart that fails leaves the run as it was
+    std::unique_ptr<run::Runner> runner;
+    std::unique_ptr<app::FolderRun> folder;
+    try {
+      runner = std::make_unique<run::Runner>(s_, o_.model_dir, world_, run::ControllerFactory{}, robot_);
+      folder_.reset();  // its temporary CSV goes before the folder is prepared again
+      folder = std::make_unique<app::FolderRun>(*runner, fo_);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rcmsim: error: restart failed: %s\n", e.what());
+      if (!folder_) {
+        // the old run was dropped: nothing runs any more
+        ended_ = true;
+        failed_ = true;
+        ended_text_ = "restart failed";
+      }
+      return;
+    }
     pert_ = nullptr;
+    folder_ = std::move(folder);
+    runner_ = std::move(runner);
     begin();
     (void)wall_s;
     std::printf("view: restarted at t = 0 (outputs to %s/ again)\n", fo_.out_dir.c_str());
@@ -194,6 +213,7 @@ class LiveSource final : public ViewSource {
   }
 
   int close(bool interrupted) override {
+    if (!folder_ && !ended_) return run::toInt(run::ExitCode::kBadInput);  // the window never opened
     if (!ended_) {
       sim().abort(interrupted ? "interrupted" : "closed");
       finishRun();
@@ -218,8 +238,8 @@ class LiveSource final : public ViewSource {
     return b;
   }
 
+  // a run's display state at its start
   void begin() {
-    folder_ = std::make_unique<app::FolderRun>(*runner_, fo_);
     decor_.clearTrace();
     figure_ = std::make_unique<render::LiveErrorFigure>();
     next_figure_t_ = 0.0;
@@ -269,6 +289,7 @@ class LiveSource final : public ViewSource {
                   final_.completed ? final_.end_reason.c_str() : ("ABORTED: " + final_.abort_reason).c_str(),
                   final_.sim_time_s, fo_.out_dir.c_str());
       std::fputs(run::metricsSummary(final_).c_str(), stdout);
+      if (!o_.close_at_end) std::printf("view: the window stays open on the run's end: close it to exit\n");
     }
   }
 

@@ -55,6 +55,7 @@ ReplayLog::ReplayLog(const std::string& path, int dof) : dof_(dof) {
   c_force_ = indexOf(names, "trocar_force_n");
   c_scale_ = indexOf(names, "speed_scale");
   c_limited_ = indexOf(names, "limited");
+  c_status_ = indexOf(names, "status");
   c_trocar_ = indexOf(names, "trocar_x_m");
   c_push_ = indexOf(names, "perturbation_n");
 
@@ -92,6 +93,18 @@ ReplayLog::ReplayLog(const std::string& path, int dof) : dof_(dof) {
                                std::to_string(col) + " fields, the header " +
                                std::to_string(columns_));
     }
+    // the integer columns: a value a writer never wrote is a bad row, not a cast of NaN
+    const auto integer = [&](int c, double lo, double hi) {
+      const double v = row[static_cast<std::size_t>(c)];
+      if (!(v >= lo && v <= hi && v == std::floor(v))) {
+        throw std::runtime_error(path + ": line " + std::to_string(line_no) + ", column " +
+                                 names[static_cast<std::size_t>(c)] + ": expected an integer " +
+                                 std::to_string(static_cast<int>(lo)) + " to " + std::to_string(static_cast<int>(hi)));
+      }
+    };
+    integer(c_phase_, 0, 2);
+    integer(c_limited_, 0, 1);
+    integer(c_status_, 0, 1000);
     const double t = row[0];
     if (!std::isfinite(t) || (!t_.empty() && !(t > t_.back()))) {
       throw std::runtime_error(path + ": line " + std::to_string(line_no) + ": t_s " + std::to_string(t) +

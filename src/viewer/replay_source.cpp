@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/app/scenario_input.hpp"
 #include "rcmsim/app/video_observer.hpp"
 #include "rcmsim/run/simulation.hpp"
@@ -80,7 +81,11 @@ class ReplaySource final : public ViewSource {
     // the play head follows the clock; the pacer counts periods from head_ at the sync
     const long long due = pacer_.due(wall_s, head_);
     if (due <= 0) return;
-    double t = std::isinf(pacer_.speed()) ? log_.endTime() : head_ + static_cast<double>(due) * s_.control.period;
+    // whole periods on from the head, as the run's own times are k * period (no drift)
+    const double period = s_.control.period;
+    double t = std::isinf(pacer_.speed())
+                   ? log_.endTime()
+                   : static_cast<double>(std::llround(head_ / period) + due) * period;
     if (t >= log_.endTime()) {
       t = log_.endTime();
       playing_ = false;
@@ -140,8 +145,10 @@ class ReplaySource final : public ViewSource {
     if (big) {
       t += dir * 1.0;
     } else {
-      // one logged row on
-      const long long i = std::clamp<long long>(cursor_.state().row + dir, 0, log_.rows() - 1);
+      // one logged row on; back from between two rows: to the earlier one
+      const long long row = cursor_.state().row;
+      const bool between = head_ > log_.timeOf(row);
+      const long long i = std::clamp<long long>(dir < 0 && between ? row : row + dir, 0, log_.rows() - 1);
       t = log_.timeOf(i);
     }
     seek(t);
@@ -170,7 +177,7 @@ class ReplaySource final : public ViewSource {
   void seekFraction(double f, double /*wall_s*/) override {
     seek(log_.startTime() + std::clamp(f, 0.0, 1.0) * (log_.endTime() - log_.startTime()));
   }
-  int close(bool /*interrupted*/) override { return 0; }
+  int close(bool interrupted) override { return interrupted ? app::interruptExitCode() : 0; }
 
  private:
   std::string speedText() const {

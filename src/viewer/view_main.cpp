@@ -9,6 +9,7 @@
 #include "glfw_window.hpp"
 #include "rcmsim/app/arg_parser.hpp"
 #include "rcmsim/app/commands.hpp"
+#include "rcmsim/app/folder_run.hpp"
 #include "rcmsim/app/interrupt.hpp"
 #include "rcmsim/run/exit_code.hpp"
 #include "view_source.hpp"
@@ -107,6 +108,10 @@ int main(int argc, char** argv) {
   try {
     viewer::ViewerApp window(*source, o);
     return window.run();
+  } catch (const app::FolderError& e) {
+    // the run folder could not be prepared when the window opened: nothing was run
+    app::printError(e.what());
+    return toInt(ExitCode::kBadInput);
   } catch (const viewer::NoDisplay& e) {
     app::printError(e.what());
     source->close(false);

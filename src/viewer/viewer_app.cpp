@@ -70,9 +70,10 @@ int ViewerApp::run() {
       last_draw_ = now;
     }
     if (o_.close_at_end && src_.ended()) break;
-    // wait for input until the next frame is due (no busy loop while paused)
-    const double wait = src_.paused() || src_.ended() ? 1.0 / kMaxFps : 0.0;
-    window_.poll(wait);
+    // wait for input until the next frame is due: the steps due meanwhile run then, all of
+    // them (the pacer counts them from the clock)
+    const double next = last_draw_ + 1.0 / kMaxFps - wallNow();
+    window_.poll(std::max(next, 1e-4));
   }
   // the run's own time: until its last step (the outputs written after it are not the view's)
   const double wall = (std::isfinite(src_.endWall()) ? src_.endWall() : wallNow()) - wall0_;
@@ -131,6 +132,25 @@ void ViewerApp::draw() {
   window_.swap();
   ++frames_;
 }
+
+// the input callbacks are called from GLFW's C code: nothing may leave them as an exception
+template <typename F>
+void ViewerApp::guarded(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcmsim: error: %s\n", e.what());
+  }
+  std::fflush(stdout);
+}
+
+void ViewerApp::onKey(int key_code, int action, int mods) { guarded([&] { key(key_code, action, mods); }); }
+void ViewerApp::onChar(unsigned c) { guarded([&] { character(c); }); }
+void ViewerApp::onButton(int b, int action, int mods, double x, double y) {
+  guarded([&] { button(b, action, mods, x, y); });
+}
+void ViewerApp::onCursor(double x, double y) { guarded([&] { cursor(x, y); }); }
+void ViewerApp::onScroll(double dy) { guarded([&] { scroll(dy); }); }
 
 mjrRect ViewerApp::barRect(const mjrRect& vp) const { return mjrRect{vp.left, vp.bottom, vp.width, kBarHeight}; }
 
@@ -228,7 +248,7 @@ void ViewerApp::seekBar(double x) {
   src_.seekFraction(x / std::max(1, vp.width), wallNow());
 }
 
-void ViewerApp::onKey(int key, int action, int mods) {
+void ViewerApp::key(int key, int action, int mods) {
   if (action == GLFW_RELEASE) return;
   const double now = wallNow();
   switch (key) {
@@ -242,6 +262,10 @@ void ViewerApp::onKey(int key, int action, int mods) {
         pushing_ = false;
         drawer_.perturb().active = 0;
         src_.restart(now);
+        // the exit statistics are the restarted run's
+        frames_ = 0;
+        wall0_ = now;
+        sim0_ = src_.time();
       }
       break;
     default: return;
@@ -249,7 +273,7 @@ void ViewerApp::onKey(int key, int action, int mods) {
   std::fflush(stdout);
 }
 
-void ViewerApp::onChar(unsigned c) {
+void ViewerApp::character(unsigned c) {
   const double now = wallNow();
   switch (c) {
     case '+':
@@ -282,7 +306,7 @@ void ViewerApp::onChar(unsigned c) {
   std::fflush(stdout);
 }
 
-void ViewerApp::onButton(int button, int action, int mods, double x, double y) {
+void ViewerApp::button(int button, int action, int mods, double x, double y) {
   const bool down = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_LEFT) left_ = down;
   if (button == GLFW_MOUSE_BUTTON_RIGHT) right_ = down;
@@ -340,7 +364,7 @@ void ViewerApp::onButton(int button, int action, int mods, double x, double y) {
   }
 }
 
-void ViewerApp::onCursor(double x, double y) {
+void ViewerApp::cursor(double x, double y) {
   const double dx = x - last_x_;
   const double dy = y - last_y_;
   last_x_ = x;
@@ -370,7 +394,7 @@ void ViewerApp::onCursor(double x, double y) {
   mjv_moveCamera(model_.get(), action, dx / h, dy / h, &drawer_.scene(), &drawer_.mainCamera());
 }
 
-void ViewerApp::onScroll(double dy) {
+void ViewerApp::scroll(double dy) {
   freeCameraFromCurrent();
   mjv_moveCamera(model_.get(), mjMOUSE_ZOOM, 0.0, -0.05 * dy, &drawer_.scene(), &drawer_.mainCamera());
 }

@@ -28,6 +28,13 @@ class ViewerApp final : public InputListener {
   void onScroll(double dy) override;
 
  private:
+  template <typename F>
+  void guarded(F&& f);
+  void key(int key, int action, int mods);
+  void character(unsigned codepoint);
+  void button(int button, int action, int mods, double x, double y);
+  void cursor(double x, double y);
+  void scroll(double dy);
   void draw();
   void screenshot();
   void cycleCamera();

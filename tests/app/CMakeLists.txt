@@ -18,6 +18,7 @@ target_include_directories(report_page_test PRIVATE ${RCMSIM_TEST_LODEPNG_INCLUD
 target_compile_definitions(report_page_test PRIVATE RCMSIM_BINARY="$<TARGET_FILE:rcmsim>")
 add_dependencies(report_page_test rcmsim)
 rcmsim_test(sweep_grid_test sweep_grid_test.cpp LIBS rcmsim::app)
+rcmsim_test(folder_run_test folder_run_test.cpp LIBS rcmsim::app)
 rcmsim_test(command_table_test command_table_test.cpp LIBS rcmsim::app)
 rcmsim_test(sweep_plot_test sweep_plot_test.cpp LIBS rcmsim::app)
 target_compile_definitions(sweep_plot_test PRIVATE RCMSIM_BINARY="$<TARGET_FILE:rcmsim>")

@@ -121,15 +121,26 @@ TEST_F(ReplayLogTest, AFileThatIsNotThisWritersIsRefusedWithOneLine) {
   EXPECT_NE(message("seven.csv", 6).find("6-joint arm"), std::string::npos);
   write("header_only.csv", head + "\n");
   EXPECT_NE(message("header_only.csv").find("no rows"), std::string::npos);
-  // a row: a field that is not a number, a short row, time going back
-  std::string row(static_cast<std::size_t>(run::TimeseriesWriter::columnCount(7) - 1), ',');
-  write("word.csv", head + "\n0" + row + "\nabc" + row + "\n");
+  // a row: a field that is not a number, a short row, time going back, an integer column
+  // that is not one
+  run::TimeseriesRow valid;
+  valid.q_rad = control::JointVector::Zero(7);
+  valid.qd_cmd_rad_s = control::JointVector::Zero(7);
+  char buf[4096];
+  const std::string good(buf, run::TimeseriesWriter::formatRow(valid, buf));  // "0,0,...\n"
+  const std::string rest = good.substr(good.find(','));                       // ",0,...\n"
+  write("word.csv", head + "\n" + good + "abc" + rest);
   EXPECT_NE(message("word.csv").find("line 3, column t_s: 'abc' is not a number"), std::string::npos) << message("word.csv");
   write("short.csv", head + "\n0,1,2\n");
   EXPECT_NE(message("short.csv").find("line 2 has 3 fields"), std::string::npos) << message("short.csv");
-  write("back.csv", head + "\n1" + row + "\n0.5" + row + "\n");
+  write("back.csv", head + "\n1" + rest + "0.5" + rest);
   EXPECT_NE(message("back.csv").find("line 3: t_s 0.5"), std::string::npos) << message("back.csv");
-  for (const char* f : {"empty.csv", "old.csv", "word.csv", "short.csv", "back.csv"}) {
+  write("phase.csv", head + "\n0," + rest.substr(rest.find(',', 1)));  // phase left empty
+  EXPECT_NE(message("phase.csv").find("line 2, column phase: expected an integer 0 to 2"), std::string::npos)
+      << message("phase.csv");
+  write("good.csv", head + "\n" + good);
+  EXPECT_EQ(message("good.csv"), "accepted");
+  for (const char* f : {"empty.csv", "old.csv", "word.csv", "short.csv", "back.csv", "phase.csv"}) {
     EXPECT_EQ(message(f).find('\n'), std::string::npos) << f;
   }
 }

@@ -43,8 +43,8 @@ void checkFolderRun(run::Runner& runner, const FolderRunOptions& options);
 /// video and the run (throws FolderError when the folder or the video cannot be set up);
 /// advance() runs one control step (Runner::advance); finish() writes the figures,
 /// metrics.json, report.html and scenario.yaml and returns the metrics (std::runtime_error when
-/// a result file failed). Destroyed without finish(), it leaves no timeseries.csv (the
-/// temporary file is removed) and a closed video.
+/// a result file failed). Destroyed without finish(), it drops the run (Runner::abandon: no
+/// timeseries.csv, the temporary file removed) and closes the video.
 class FolderRun {
  public:
   FolderRun(run::Runner& runner, const FolderRunOptions& options);

@@ -78,6 +78,10 @@ class Runner {
   void start(const RunOptions& options);
   bool advance();
   RunMetrics finish();
+  /// Drops a run in progress without results: its CSV's temporary file is removed and its
+  /// options (observer, sinks) are forgotten; advance() and finish() then throw
+  /// std::logic_error. No-op without a run in progress.
+  void abandon();
 
   /// The simulation it steps.
   Simulation& simulation() { return sim_; }

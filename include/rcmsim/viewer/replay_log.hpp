@@ -65,7 +65,7 @@ class ReplayLog {
   std::vector<double> values_;  // rows x columns, row-major
   std::vector<long long> limited_before_;  // rows with `limited` up to and including each row
   int c_phase_, c_rcm_, c_path_, c_tip_, c_q_, c_qd_, c_force_, c_scale_, c_limited_, c_trocar_,
-      c_push_;
+      c_push_, c_status_;
 };
 
 }  // namespace rcmsim::viewer
