@@ -17,6 +17,7 @@ namespace rcmsim::viewer {
 namespace {
 
 constexpr double kMaxFps = 60.0;          // frames drawn per second at most
+constexpr double kIdleRedrawS = 0.5;      // s between frames while paused and untouched
 constexpr double kDoubleClickS = 0.35;    // s between the clicks of a double-click
 constexpr int kBarHeight = 22;            // px, the replay's time bar
 
@@ -65,15 +66,19 @@ int ViewerApp::run() {
     }
     const double now = wallNow();
     src_.tick(now);
-    if (last_draw_ < 0.0 || now - last_draw_ >= 1.0 / kMaxFps || screenshot_due_) {
+    // paused (or ended) and untouched, nothing on the screen changes: a frame now and then
+    // (a resized or uncovered window) instead of 60 a second
+    const bool idle = (src_.paused() || src_.ended()) && !dirty_;
+    const double interval = idle ? kIdleRedrawS : 1.0 / kMaxFps;
+    if (last_draw_ < 0.0 || now - last_draw_ >= interval || screenshot_due_) {
       draw();
       last_draw_ = now;
+      dirty_ = false;
     }
     if (o_.close_at_end && src_.ended()) break;
     // wait for input until the next frame is due: the steps due meanwhile run then, all of
     // them (the pacer counts them from the clock)
-    const double next = last_draw_ + 1.0 / kMaxFps - wallNow();
-    window_.poll(std::max(next, 1e-4));
+    window_.poll(std::max(last_draw_ + interval - wallNow(), 1e-4));
   }
   // the run's own time: until its last step (the outputs written after it are not the view's)
   const double wall = (std::isfinite(src_.endWall()) ? src_.endWall() : wallNow()) - wall0_;
@@ -136,6 +141,7 @@ void ViewerApp::draw() {
 // the input callbacks are called from GLFW's C code: nothing may leave them as an exception
 template <typename F>
 void ViewerApp::guarded(F&& f) {
+  dirty_ = true;  // input: the next frame shows its effect
   try {
     f();
   } catch (const std::exception& e) {

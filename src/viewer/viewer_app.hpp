@@ -56,6 +56,7 @@ class ViewerApp final : public InputListener {
   bool forces_{false};
   bool site_frames_{false};
   bool screenshot_due_{false};
+  bool dirty_{true};  // input since the last frame
   // the mouse
   bool left_{false}, right_{false}, middle_{false};
   bool pushing_{false}, bar_drag_{false};
