@@ -116,6 +116,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # (2026-12-18, docs/disturbances.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_trocar_max: 5.7e-5   # m, measured 3.91e-05
-  rcm_error_max: 2.9e-4          # m, measured 0.000194
-  trocar_force_max: 0.24         # N, measured 0.163
+  rcm_error_trocar_max: 5.8e-5   # m, measured 3.87e-05
+  rcm_error_max: 2.8e-4          # m, measured 0.000193
+  trocar_force_max: 0.25         # N, measured 0.17

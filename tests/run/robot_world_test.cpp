@@ -90,7 +90,7 @@ TEST(RobotWorld, DerivedLimitsEffortArmatureFrictionAndGainsReachTheCompiledMode
 TEST(RobotWorld, ThePandasServoGainsAtTheDefaultStartAreTheDocumentedOnes) {
   const scenario::Scenario s = scenario::loadScenario(RCMSIM_SCENARIO_DIR "/default.yaml");
   const RobotSetup r = setupRobot(s, RCMSIM_MODEL_DIR);
-  const double documented[7] = {1463, 3197, 2018, 1539, 218, 237, 202};  // N m s/rad
+  const double documented[7] = {1398, 3074, 1891, 1456, 220, 226, 200};  // N m s/rad
   ASSERT_EQ(r.mjcf.kv.size(), 7u);
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.mjcf.kv[i], documented[i], 0.5) << "joint " << i + 1;
 }

@@ -60,12 +60,13 @@ TEST_F(WorldLoaderTest, DefaultWorldLoadsWithoutWarning) {
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, "overview"), 0);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, "incision"), 0);
   EXPECT_GE(m->nlight, 1);
-  // arm mass Panda-like (~18 kg): links 0..7, without tool and trocar
+  // arm mass: Franka's published link masses (models/franka_fer/inertials: 2.3966 + 2.7907 +
+  // 2.5420 + 2.2513 + 2.2037 + 2.2855 + 1.353 + 0.35973 kg), links 0..7, without tool and trocar
   double arm_mass = 0.0;
   for (int i = 0; i <= 7; ++i) {
     arm_mass += m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, ("link" + std::to_string(i)).c_str())];
   }
-  EXPECT_NEAR(arm_mass, 18.1, 1e-9);
+  EXPECT_NEAR(arm_mass, 16.18253, 1e-9);
   // every arm joint is limited, with the velocity limit as ctrlrange of its servo
   const double qd_max[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
   for (int i = 0; i < 7; ++i) {
