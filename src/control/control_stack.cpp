@@ -15,7 +15,8 @@ ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path
                            const Eigen::Vector3d& p_WR, const ControllerConfig& config,
                            std::unique_ptr<InsertionLaw> law)
     : arm_(arm), tool_(tool), path_(std::move(path)), p_WR_nominal_(p_WR), config_(config),
-      law_(std::move(law)), follower_(path_), limiter_(config.limits, config.period), corner_(path_) {
+      law_(std::move(law)), follower_(path_), limiter_(config.limits, config.period), corner_(path_),
+      clearance_task_(config.limits, config.period) {
   arm_.validate();
   tool_.validate();
   config_.validate();
@@ -52,6 +53,8 @@ void ControlStack::reset() {
   scaling_.reset();
   handover_scale_.reset();
   corner_.reset();
+  clearance_task_.reset();
+  clearance_ = ClearanceReading{};
   law_->reset();
 }
 
@@ -442,6 +445,14 @@ void ControlStack::commandEnforced(const JointVector& q, SecondTask& task,
     inverse_.apply(task.ff_E, f_ff);
     f += f_ff;
   }
+  // the clearance task, in the redundancy of the RCM and path tasks (never scaled for the path)
+  JointVector qd_c = JointVector::Zero(arm_.dof);
+  if (clearance_.valid || !clearance_task_.last().isZero(0.0)) {
+    const JointVector qd_main = f + scaling_.sigma() * g;
+    clearance_task_.step(arm_, kin_, J_E_, inverse_, tool_.axis_F, clearance_, config_.clearance_distance,
+                         config_.clearance_gain, qd_main, qd_c);
+  }
+  if (!qd_c.isZero(0.0)) f += qd_c;
   if (!f.allFinite() || !g.allFinite() || !out.twist_E.allFinite()) {
     hold(ControlStatus::NumericalFailure, out);
     return;
@@ -459,6 +470,9 @@ void ControlStack::commandEnforced(const JointVector& q, SecondTask& task,
     out.twist_E.noalias() += out.velocity_scale * (task.NT * out.v_t_W);
   }
   if (task.feed_forward) out.twist_E.noalias() += out.velocity_scale * task.ff_E;
+  // the clearance term's twist: the tool's roll about its axis (its self-motion part moves no
+  // flange)
+  if (!qd_c.isZero(0.0)) out.twist_E.noalias() += out.velocity_scale * (J_E_ * qd_c);
   out.status = task.status;
   if (task.use_law) law_->advance(out.v_t_W, out.velocity_scale, config_.period);
 }

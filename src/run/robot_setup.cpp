@@ -14,7 +14,9 @@ description::ArmMjcfOptions mjcfOptions(const scenario::Scenario& s, const Robot
   o.q_servo = r.initial_q;
   o.extra_friction = r.joint_friction;
   o.servo_bandwidth = s.physics.servo_bandwidth;
-  o.collision_geoms = false;  // the run's world: see ArmMjcfOptions::collision_geoms
+  // the run's world: see ArmMjcfOptions::collision_geoms; with a patient the clearance is
+  // measured on them
+  o.collision_geoms = s.patient.enabled;
   return o;
 }
 

@@ -61,7 +61,7 @@ void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
   m.expect_checked = e.rcm_error_max || e.rcm_error_rms || e.path_error_rms || e.path_error_std ||
                      e.path_error_max || e.trocar_force_max || e.path_progress_min ||
                      e.admissible.has_value() || e.rcm_drift_slope_max || e.rcm_drift_ratio_max ||
-                     e.rcm_error_trocar_max;
+                     e.rcm_error_trocar_max || e.clearance_min;
   check(e.rcm_error_max, m.rcm_error_m.max(), "rcm_error_max", "m", true, m);
   check(e.rcm_error_rms, m.rcm_error_m.rms(), "rcm_error_rms", "m", true, m);
   check(e.path_error_rms, m.path_error_m.rms(), "path_error_rms", "m", true, m);
@@ -74,6 +74,9 @@ void evaluateExpect(const scenario::ExpectConfig& e, RunMetrics& m) {
     check(e.rcm_error_trocar_max, m.rcm_error_trocar_m.max(), "rcm_error_trocar_max", "m", true, m);
   }
   check(e.path_progress_min, m.path_progress, "path_progress_min", "", false, m);
+  if (e.clearance_min && m.clearance.measured) {
+    check(e.clearance_min, m.clearance.min_m, "clearance_min", "m", false, m);
+  }
   check(e.rcm_drift_slope_max, m.rcm_drift.slope, "rcm_drift_slope_max", "m/s", true, m);
   if (e.rcm_drift_ratio_max) {
     if (m.reached_insertion && !m.rcm_drift.has_ratio) {
@@ -165,6 +168,17 @@ std::string metricsToJson(const RunMetrics& m) {
   w.key("settle_steps").value(m.settle_steps);
   w.key("admissible").value(m.admissible());
   w.endObject();
+  // the arm's smallest clearance to the patient and table (null without a patient)
+  if (m.clearance.measured && std::isfinite(m.clearance.min_m)) {
+    w.key("clearance").beginObject();
+    w.key("min_m").value(m.clearance.min_m);
+    w.key("link").value(m.clearance.link);
+    w.key("body").value(m.clearance.body);
+    w.key("t").value(m.clearance.t_s);
+    w.endObject();
+  } else {
+    w.key("clearance").null();
+  }
   // pushes from outside the run (a viewer's Ctrl+drag): how many, for how long
   w.key("perturbation").beginObject();
   w.key("count").value(m.perturbations);
@@ -249,6 +263,12 @@ std::string metricsSummary(const RunMetrics& m) {
                 m.max_velocity_ratio, m.max_acceleration_ratio, m.max_jerk_ratio,
                 m.limited_steps);
   s += buf;
+  if (m.clearance.measured && std::isfinite(m.clearance.min_m)) {
+    std::snprintf(buf, sizeof buf, "  clearance : min %.3g m, %s to the %s at t = %.3f s\n",
+                  m.clearance.min_m, m.clearance.link.c_str(), m.clearance.body.c_str(),
+                  m.clearance.t_s);
+    s += buf;
+  }
   if (m.perturbations > 0) {
     std::snprintf(buf, sizeof buf, "  pushed    : %lld push(es) from outside, %.3f s in all\n",
                   m.perturbations, m.perturbation_time_s);

@@ -70,6 +70,8 @@ void fillTimeseriesRow(const StepSample& sample, TimeseriesRow& row) {
   row.belief_p_WR = sample.belief.p_WR;
   row.trocar_q = tr.trocar_q;
   row.perturbation_n = tr.perturbation_n;
+  row.clearance_m =
+      tr.clearance != nullptr ? tr.clearance->distance_m : std::numeric_limits<double>::quiet_NaN();
 }
 
 Runner::Runner(const scenario::Scenario& s, const std::string& model_dir, sim::MjModelShared world,

@@ -17,6 +17,7 @@
 #include "rcmsim/run/model_paths.hpp"
 #include "rcmsim/run/sensor_noise.hpp"
 #include "rcmsim/scenario/path_points.hpp"
+#include "rcmsim/sim/world_layout.hpp"
 
 namespace rcmsim::run {
 namespace {
@@ -58,6 +59,8 @@ struct Simulation::Episode {
   DelayLine<control::Twist> late_twist;
   control::JointStateFilter joint_filter;
   control::JointVector qd_applied;  // rad/s, what the plant moved by over the last period
+  sim::ClearanceMeasurement clearance;  // this step's, with a patient
+  int clearance_min_part{-1};       // the part of the run's smallest clearance
   control::ControlStepResult res;
   control::JointVector q, q_sensed;
   control::KinematicsData true_kin;
@@ -132,6 +135,13 @@ Simulation::Simulation(const scenario::Scenario& s, const std::string& model_dir
   need_truth_ = s.control.incision_estimate == scenario::IncisionEstimate::kMeasured ||
                 !registration_W_.isZero(0.0) || s.disturbance.trocar_motion.active() ||
                 s.sensing.joint_noise_std > 0.0 || s.sensing.joint_filter_cutoff > 0.0;
+  // the clearance to the patient and table (docs/patient.md), measured in both modes
+  if (s.patient.enabled) {
+    const sim::MjModelShared world_model = worldModel();
+    clearance_ = std::make_unique<sim::ClearanceMonitor>(
+        world_model.get(), sim::resolveWorldLayout(world_model.get()), scenario::patientGeometry(s),
+        s.patient.port_exclusion);
+  }
   setMaxSimTime(std::nullopt);
   reset();
 }
@@ -179,12 +189,15 @@ void Simulation::reset(std::optional<int> seed) {
   m.robot.tip_link = robot_->description.tip_link;
   m.end_reason = "duration";
   m.controller = controller_->name();
+  m.clearance.measured = clearance_ != nullptr;
+  m.clearance.min_m = std::numeric_limits<double>::infinity();
   ep_->p_WR_nominal = s.trocar.position;
   ep_->obs.q = &ep_->q_sensed;
   sample_ = StepSample{};
   sample_.belief.control = &ep_->res;
   sample_.belief.q = &ep_->q_sensed;
   sample_.truth.q = &ep_->q;
+  sample_.truth.clearance = clearance_ ? &ep_->clearance.nearest : nullptr;
   sample_.plant = plant_->dynamic();
 }
 
@@ -287,6 +300,19 @@ bool Simulation::advance(control::Controller& c) {
   if (scenario_.control.incision_estimate == scenario::IncisionEstimate::kMeasured) {
     c.setIncisionEstimate(e.obs.p_WR, e.obs.v_WR);
   }
+  if (clearance_) {
+    // the clearance at the joints the step starts from; the controller reads it (the robot's
+    // own model of itself and of the registered patient)
+    measureClearance();
+    control::ClearanceReading r;
+    const sim::ClearanceSample& near = e.clearance.nearest_arm;
+    r.valid = std::isfinite(near.distance_m);
+    r.distance_m = near.distance_m;
+    r.moved_by = near.moved_by;
+    r.p_W = near.p_W_part;
+    r.n_W = near.n_W;
+    c.setClearance(r);
+  }
   const auto controller_start = Clock::now();
   c.step(e.q_sensed, e.res);
   e.controller_time += Clock::now() - controller_start;
@@ -362,6 +388,19 @@ void Simulation::measureTruth(bool by_kinematics) {
   e.pushed_before = e.push_applied;
 }
 
+void Simulation::measureClearance() {
+  Episode& e = *ep_;
+  clearance_->measure(e.q, plant_->incisionNow(), e.clearance);
+  RunMetrics::Clearance& c = e.m.clearance;
+  const sim::ClearanceSample& near = e.clearance.nearest;
+  if (near.distance_m < c.min_m) {
+    c.min_m = near.distance_m;
+    c.t_s = e.t;
+    e.clearance_min_part = near.part;
+    c.body = control::toString(near.body);  // a literal: short-string storage
+  }
+}
+
 void Simulation::accumulate() {
   // the steps that settle the arm after the path's end are recorded and their commands
   // measured, but they are not part of the insertion's statistics
@@ -391,7 +430,17 @@ void Simulation::checkEnd() {
   const Truth& tr = sample_.truth;
   char why[256];
   const char* trip = nullptr;
-  if (e.in_insertion && !(tr.rcm_error_m <= s.watchdog.rcm_error_limit)) {
+  if (tr.clearance != nullptr && tr.clearance->distance_m < 0.0) {
+    // a link inside the patient or the table
+    const auto& names = clearance_->partNames();
+    const int part = tr.clearance->part;
+    std::snprintf(why, sizeof why,
+                  "clearance: %s '%s' is inside the %s (%.3g m deep) at t = %.3f s",
+                  part < static_cast<int>(names.size()) - 2 ? "link" : "part",
+                  part >= 0 ? names[static_cast<std::size_t>(part)].c_str() : "?",
+                  control::toString(tr.clearance->body), -tr.clearance->distance_m, e.t);
+    trip = why;
+  } else if (e.in_insertion && !(tr.rcm_error_m <= s.watchdog.rcm_error_limit)) {
     std::snprintf(why, sizeof why,
                   "watchdog: RCM error %.3g m exceeds watchdog.rcm_error_limit %.3g m at t = %.3f s",
                   tr.rcm_error_m, s.watchdog.rcm_error_limit, e.t);
@@ -449,6 +498,7 @@ bool Simulation::stopStep() {
   // the world during the stop; the task metrics stay those of the abort
   e.q = plant_->q();
   measureTruth(true);
+  if (clearance_) measureClearance();
   e.has_sample = true;
   sample_.k = e.k;
   sample_.t_s = e.t;
@@ -504,10 +554,13 @@ RunMetrics Simulation::result() const {
   // the insertion ends at the path's end, before the settle steps
   // (0 exactly when no step of it elapsed: the difference of the times would round to +-4e-16)
   const long long insertion_steps = e.k - e.k_insertion_start - e.settle_steps;
+  // from the step count: a difference of times would round differently with and without the
+  // settle steps (a run driven from outside has none), for the same insertion
   m.insertion_duration_s =
-      e.in_insertion && insertion_steps > 0
-          ? e.t - e.t_insertion_start - static_cast<double>(e.settle_steps) * period
-          : 0.0;
+      e.in_insertion && insertion_steps > 0 ? static_cast<double>(insertion_steps) * period : 0.0;
+  if (m.clearance.measured && e.clearance_min_part >= 0) {
+    m.clearance.link = clearance_->partNames()[static_cast<std::size_t>(e.clearance_min_part)];
+  }
   m.completed = m.abort_reason.empty();
   if (!m.completed) m.end_reason = "abort";
   evaluateExpect(scenario_.expect, m);

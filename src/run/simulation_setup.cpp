@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "rcmsim/control/control_stack.hpp"
+#include "rcmsim/control/kinematics.hpp"
+#include "rcmsim/scenario/path_points.hpp"
 #include "rcmsim/scenario/scenario_error.hpp"
 #include "rcmsim/sim/world_loader.hpp"
 
@@ -30,6 +32,30 @@ sim::WorldConfig worldConfigFor(const scenario::Scenario& s, const RobotSetup& r
   w.arm_assets = robot.mjcf.assets;
   w.arm_bodies = robot.mjcf.bodies;
   w.arm_actuators = robot.mjcf.actuators;
+  if (s.patient.enabled) w.patient = scenario::patientGeometry(s);
+  // what the overview camera frames: the arm at its start, the tool, the path and the patient
+  control::KinematicsData kin;
+  control::forwardKinematics(robot.arm, robot.initial_q, kin);
+  w.scene_points_W.push_back(robot.arm.X_WB.translation());
+  for (int i = 0; i < robot.arm.dof; ++i) w.scene_points_W.push_back(kin.X_WJ[i].translation());
+  w.scene_points_W.push_back(kin.X_WF.translation());
+  w.scene_points_W.push_back(kin.X_WF * s.toolModel().p_FT());
+  w.scene_points_W.push_back(s.trocar.position);
+  try {
+    for (const Eigen::Vector3d& p : scenario::pathPointsWorld(s)) w.scene_points_W.push_back(p);
+  } catch (const std::exception&) {
+    // a path the scenario checks report on its own
+  }
+  if (w.patient) {
+    const control::PatientGeometry& g = *w.patient;
+    const Eigen::Vector3d c = g.tableCentreP(), h = g.tableHalfSize();
+    for (double sx : {-1.0, 1.0}) {
+      for (double sy : {-1.0, 1.0}) {
+        w.scene_points_W.push_back(g.X_WP * Eigen::Vector3d(c.x() + sx * h.x(), c.y() + sy * h.y(), 0.0));
+      }
+    }
+    w.scene_points_W.push_back(g.X_WP * Eigen::Vector3d(0.0, 0.0, g.abdomen_semi_axes.z()));
+  }
   return w;
 }
 

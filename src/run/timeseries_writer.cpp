@@ -16,6 +16,7 @@ std::string TimeseriesWriter::header(int dof) {
   h += ",belief_rcm_error_m,belief_path_error_m,belief_incision_x_m,belief_incision_y_m,"
        "belief_incision_z_m";
   h += ",trocar_x_m,trocar_y_m,trocar_z_m,trocar_tilt_x_rad,trocar_tilt_y_rad,perturbation_n";
+  h += ",clearance_m";
   return h;
 }
 
@@ -31,7 +32,7 @@ std::size_t put(char* buf, std::size_t len, double x) {
 
 }  // namespace
 
-int TimeseriesWriter::columnCount(int dof) { return 26 + 2 * dof; }
+int TimeseriesWriter::columnCount(int dof) { return 27 + 2 * dof; }
 
 int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
   int n = 0;
@@ -55,13 +56,14 @@ int TimeseriesWriter::rowValues(const TimeseriesRow& r, double* out) {
   for (int i = 0; i < 3; ++i) out[n++] = r.belief_p_WR[i];
   for (double v : r.trocar_q) out[n++] = v;
   out[n++] = r.perturbation_n;
+  out[n++] = r.clearance_m;
   return n;
 }
 
 std::size_t TimeseriesWriter::formatRow(const TimeseriesRow& r, char* buf) {
   // one list of the columns: rowValues(); the integers among them (phase, status, limited)
   // are written by to_chars as integers ("1", not "1.0")
-  std::array<double, 26 + 2 * control::kMaxArmDof> v{};
+  std::array<double, 27 + 2 * control::kMaxArmDof> v{};
   const int count = rowValues(r, v.data());
   std::size_t n = 0;
   for (int i = 0; i < count; ++i) n = put(buf, n, v[static_cast<std::size_t>(i)]);

@@ -96,6 +96,10 @@ void Scenario::validate() const {
   }
 
   detail::checkSettings(c, "watchdog", detail::watchdogSettings(), watchdog, control.period);
+  detail::checkSettings(c, "patient", detail::patientSettings(), patient, control.period);
+  if (!patient.enabled && expect.clearance_min) {
+    c.fail("expect.clearance_min", "needs patient.enabled: true (there is nothing to keep clear of)");
+  }
 
   // output
   detail::checkSettings(c, "output", detail::outputSettings(), output, control.period);
@@ -135,6 +139,15 @@ control::ToolModel Scenario::toolModel() const {
   t.radius = tool.radius;
   t.axis_F = Eigen::Vector3d::UnitZ();
   return t;
+}
+
+control::PatientGeometry patientGeometry(const Scenario& s) {
+  control::PatientGeometry g;
+  g.X_WP = s.robot.base_pose.isometry() * s.patient.pose.isometry();
+  g.table_size = s.patient.table_size;
+  g.table_offset_P = s.patient.table_offset;
+  g.abdomen_semi_axes = s.patient.abdomen_size;
+  return g;
 }
 
 const char* toString(Mode v) { return enumName(v); }

@@ -5,10 +5,12 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "message_format.hpp"
 #include "settings.hpp"
 #include "yaml_reader.hpp"
 
@@ -140,7 +142,7 @@ void applyOverride(const YamlContext& ctx, YAML::Node root, const ParamOverride&
 std::vector<std::string> rootKeys() {
   std::vector<std::string> keys = detail::settingHeads(detail::topLevelSettings());
   for (const char* section : {"kinematic", "control", "physics", "robot", "tool", "trocar", "path",
-                              "watchdog", "output", "expect", "sensing", "disturbance"}) {
+                              "watchdog", "output", "expect", "sensing", "disturbance", "patient"}) {
     keys.push_back(section);
   }
   return keys;
@@ -174,6 +176,38 @@ void readRobot(const YamlContext& ctx, const YAML::Node& m, RobotConfig& r) {
   }
 }
 
+// the trocar on the abdomen: its position the surface above patient.port, its normal the
+// surface normal unless the file gives one; a trocar.position in the file must be that point
+// (a run folder's scenario.yaml writes it), anything else is a contradiction
+void placeTrocarOnPatient(const YamlContext& ctx, const YAML::Node& root, Scenario& s) {
+  const control::PatientGeometry g = patientGeometry(s);
+  try {
+    g.validate();
+  } catch (const std::invalid_argument&) {
+    return;  // Scenario::validate() names the field
+  }
+  Eigen::Vector3d p_W, n_W;
+  if (!g.surfacePoint(s.patient.port, p_W, n_W)) {
+    ctx.fail("patient.port",
+             detail::formatVector(Eigen::Vector3d(s.patient.port.x(), s.patient.port.y(), 0.0)) +
+                 " must lie inside the abdomen's footprint (|x/a|^2 + |y/b|^2 < 1 with "
+                 "patient.abdomen.size [a, b, c])",
+             root["patient"]["port"]);
+  }
+  const YAML::Node trocar = root["trocar"];
+  if (trocar.IsDefined() && trocar.IsMap() && trocar["position"].IsDefined() &&
+      (s.trocar.position - p_W).norm() > 1e-9 * std::max(1.0, p_W.norm())) {
+    ctx.fail("trocar.position",
+             detail::formatVector(s.trocar.position) + " is not the port " +
+                 detail::formatVector(p_W) +
+                 " that patient.port places on the abdomen: leave trocar.position out with "
+                 "patient.enabled (it is derived)",
+             trocar["position"]);
+  }
+  s.trocar.position = p_W;
+  if (!(trocar.IsDefined() && trocar.IsMap() && trocar["normal"].IsDefined())) s.trocar.normal = n_W;
+}
+
 Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) {
     ctx.fail("", "is empty: expected a map with at least a 'path' section");
@@ -195,6 +229,8 @@ Scenario readScenario(const YamlContext& ctx, const YAML::Node& root) {
   readSection(ctx, root, "output", detail::outputSettings(), s.output);
   readSection(ctx, root, "sensing", detail::sensingSettings(), s.sensing);
   readSection(ctx, root, "disturbance", detail::disturbanceSettings(), s.disturbance);
+  readSection(ctx, root, "patient", detail::patientSettings(), s.patient);
+  if (s.patient.enabled) placeTrocarOnPatient(ctx, root, s);
   ifPresent(root, "expect", [&](const YAML::Node& m) {
     if (!m.IsNull()) detail::readSettings(ctx, m, "expect", detail::expectSettings(), s.expect);
   });

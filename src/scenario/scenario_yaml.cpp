@@ -24,6 +24,7 @@ std::string toYaml(const Scenario& s) {
   detail::writeSettings(y, "output", detail::outputSettings(), s.output);
   detail::writeSettings(y, "sensing", detail::sensingSettings(), s.sensing);
   detail::writeSettings(y, "disturbance", detail::disturbanceSettings(), s.disturbance);
+  detail::writeSettings(y, "patient", detail::patientSettings(), s.patient);
   detail::writeSettings(y, "path", detail::pathSettings(), s.path);
   detail::writeSettings(y, "expect", detail::expectSettings(), s.expect);
   return y.str();

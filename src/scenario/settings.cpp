@@ -151,6 +151,25 @@ const Rule kEvenPixels{Rule::kEvenPixels};
 Rule intAtLeast(double a) { return {Rule::kIntAtLeast, a}; }
 
 // a setting's YAML comment, when it is not the unit
+// [x, y]: two numbers
+template <typename C, typename F>
+Setting<C> vector2(const char* key, F f, const char* unit, const char* doc, std::vector<Rule> rules) {
+  Setting<C> s = base<C>(key, unit, doc, std::move(rules));
+  s.components = 2;
+  const std::string u = unit[0] ? unit : "1";
+  s.read = [f, u](const YamlContext& ctx, const YAML::Node& n, const std::string& k, C& c) {
+    const std::vector<double> v = readNumbers(ctx, n, k, u, 2);
+    f(c) = Eigen::Vector2d(v[0], v[1]);
+  };
+  s.text = [f](const C& c) {
+    const Eigen::Vector2d& v = f(c);
+    return "[" + yamlNumber(v.x()) + ", " + yamlNumber(v.y()) + "]";
+  };
+  s.number = [](const C&) { return std::optional<double>(); };
+  s.component = [f](const C& c, int i) { return std::optional<double>(f(c)[i]); };
+  return s;
+}
+
 template <typename C>
 Setting<C> withComment(Setting<C> s, const char* comment) {
   s.comment = comment;
@@ -310,6 +329,15 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
                 
                 "largest damping mu of the damped least-squares inverse J^T (J J^T + mu^2 I)^-1, reached at a singular Jacobian; mu is 0 while the smallest singular value of J is above 0.05 and grows smoothly below it (0: plain pseudo-inverse; mixed units of J)",
                 {kNonNegative}),
+      number<C>("clearance.distance", RCMSIM_MEMBER(clearance_distance), "m",
+                "the clearance task (below the RCM and path tasks, in their redundancy) pushes "
+                "the arm part nearest the patient or table away while it is nearer than this "
+                "(needs `patient`; docs/patient.md)",
+                {kPositive}),
+      number<C>("clearance.gain", RCMSIM_MEMBER(clearance_gain), "1/s",
+                "the clearance task's gain: the part moves away at up to gain * (distance - "
+                "clearance); 0 turns the task off (the clearance is still measured)",
+                {kNonNegative, kEulerStable}),
       number<C>("joint_limit_gain", RCMSIM_MEMBER(joint_limit_gain), "1/s",
                 
                 "joint-limit avoidance (secondary task); 0 turns it off", {kNonNegative, kEulerStable}),
@@ -563,6 +591,48 @@ const std::vector<Setting<ExpectConfig>>& expectSettings() {
                 "the largest least-squares slope of the RCM error over the insertion",
                 {kFinite}),
       ratio,
+      threshold("clearance_min", RCMSIM_MEMBER(clearance_min), "m",
+                "the smallest clearance of the arm to the patient and table must be at least "
+                "this (needs `patient`)",
+                {kFinite}),
+  };
+  return s;
+}
+
+const std::vector<Setting<PatientConfig>>& patientSettings() {
+  using C = PatientConfig;
+  static const std::vector<Setting<C>> s = {
+      boolean<C>("enabled", RCMSIM_MEMBER(enabled),
+                 "an operating table and the patient's abdomen on it; the trocar sits on the "
+                 "abdomen at `port` (docs/patient.md)"),
+      [] {
+        Setting<C> p = pose<C>("pose", RCMSIM_MEMBER(pose),
+                               "`{xyz, rpy}`: the patient frame P (the centre of the abdomen's "
+                               "base on the table top; z up, x across the table, y along it) in "
+                               "the arm's base frame");
+        return p;
+      }(),
+      withDocUnit(vector3<C>("table.size", RCMSIM_MEMBER(table_size), "m",
+                             "the table box's extents along P's x, y and, from its top down, z",
+                             {kPositive}),
+                  "m, patient frame"),
+      withDocUnit(vector2<C>("table.offset", RCMSIM_MEMBER(table_offset), "m",
+                             "the table top's centre (x, y) from P's origin", {kFinite}),
+                  "m, patient frame"),
+      withDocUnit(vector3<C>("abdomen.size", RCMSIM_MEMBER(abdomen_size), "m",
+                             "the abdomen's semi-axes along P's x, y, z: the half ellipsoid above "
+                             "the table top",
+                             {kPositive}),
+                  "m, patient frame"),
+      withDocUnit(vector2<C>("port", RCMSIM_MEMBER(port), "m",
+                             "the port's (x, y) in P, inside the abdomen's footprint: "
+                             "trocar.position is the abdomen's surface above it",
+                             {kFinite}),
+                  "m, patient frame"),
+      number<C>("port_exclusion", RCMSIM_MEMBER(port_exclusion), "m",
+                "the tool's clearance leaves out its shaft this close above the incision "
+                "point: the part of it in the trocar's cannula and housing, which stand out of the skin",
+                {kNonNegative, atMost(0.2)}),
   };
   return s;
 }
@@ -891,6 +961,7 @@ std::vector<SettingInfo> settingsTable() {
   appendInfo(out, "output", detail::outputSettings());
   appendInfo(out, "sensing", detail::sensingSettings());
   appendInfo(out, "disturbance", detail::disturbanceSettings());
+  appendInfo(out, "patient", detail::patientSettings());
   appendInfo(out, "expect", detail::expectSettings());
   return out;
 }

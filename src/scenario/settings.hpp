@@ -85,6 +85,7 @@ const std::vector<Setting<WatchdogConfig>>& watchdogSettings();
 const std::vector<Setting<OutputConfig>>& outputSettings();
 const std::vector<Setting<DisturbanceConfig>>& disturbanceSettings();
 const std::vector<Setting<ExpectConfig>>& expectSettings();
+const std::vector<Setting<PatientConfig>>& patientSettings();
 /// The top-level keys (name, mode, duration, seed), `robot` and `path`.
 const std::vector<Setting<Scenario>>& topLevelSettings();
 const std::vector<Setting<RobotConfig>>& robotSettings();

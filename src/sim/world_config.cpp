@@ -66,6 +66,10 @@ void WorldConfig::validate() const {
     fail("trocar_ring_segments", trocar_ring_segments, "in [8, 32]");
   }
   requireNonNegative("trocar_friction", trocar_friction, "(dimensionless)");
+  if (patient) patient->validate();
+  for (const Eigen::Vector3d& p : scene_points_W) {
+    if (!p.allFinite()) throw std::invalid_argument("scene_points_W: every point must be finite");
+  }
   if (arm_bodies.empty() || arm_actuators.empty()) {
     throw std::invalid_argument("arm_bodies: the world needs the arm's generated MJCF");
   }

@@ -3,6 +3,7 @@
 #include "rcmsim/io/input_file.hpp"
 #include "rcmsim/io/mjcf_number.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -148,6 +149,44 @@ std::string armBodies(const WorldConfig& cfg) {
   return out;
 }
 
+// the patient's static body: the table box and the abdomen's ellipsoid (its lower half inside
+// the table), visual only
+std::string patientBodies(const WorldConfig& cfg) {
+  if (!cfg.patient) return "";
+  const control::PatientGeometry& pg = *cfg.patient;
+  const Eigen::Quaterniond q(pg.X_WP.linear());
+  std::ostringstream os;
+  os << "    <body name=\"patient\" pos=\"" << vec(pg.X_WP.translation()) << "\" quat=\"" << num(q.w())
+     << " " << num(q.x()) << " " << num(q.y()) << " " << num(q.z()) << "\">\n"
+     << "      <geom name=\"patient_table\" type=\"box\" pos=\"" << vec(pg.tableCentreP()) << "\" size=\""
+     << vec(pg.tableHalfSize()) << "\" material=\"table\" contype=\"0\" conaffinity=\"0\"/>\n"
+     << "      <geom name=\"patient_abdomen\" type=\"ellipsoid\" pos=\"0 0 0\" size=\""
+     << vec(pg.abdomen_semi_axes) << "\" material=\"skin\" contype=\"0\" conaffinity=\"0\"/>\n"
+     << "    </body>\n";
+  return os.str();
+}
+
+// an overview camera that frames every scene point: from the fixed camera's direction, at the
+// distance where the points' bounding sphere fills the vertical field of view (45 deg) with a
+// margin; the target is the sphere's centre
+void framedOverview(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& pos, Eigen::Vector3d& target) {
+  Eigen::Vector3d lo = pts.front(), hi = pts.front();
+  for (const Eigen::Vector3d& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  target = 0.5 * (lo + hi);
+  double r = 0.0;
+  for (const Eigen::Vector3d& p : pts) r = std::max(r, (p - target).norm());
+  r = std::max(r, 0.2);
+  // the sphere's radius over sin(half the field of view), with 10 % to spare (the video's 16:9
+  // frame is wider than tall: the vertical angle bounds it)
+  const double half_fov = 22.5 * kPi / 180.0;
+  const double dist = 1.1 * r / std::sin(half_fov);
+  const Eigen::Vector3d dir = Eigen::Vector3d(1.05 - 0.33, -0.85, 0.75 - 0.33).normalized();
+  pos = target + dist * dir;
+}
+
 std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
   const Eigen::Isometry3d X_WR = control::trocarFrameWorld(cfg.incision_W, cfg.tissue_normal_W);
   const Eigen::Quaterniond q_WR(X_WR.linear());
@@ -179,10 +218,13 @@ std::map<std::string, std::string> placeholderValues(const WorldConfig& cfg) {
   v["arm_assets"] = cfg.arm_assets;
   v["arm_bodies"] = armBodies(cfg);
   v["arm_actuators"] = cfg.arm_actuators;
+  v["patient_bodies"] = patientBodies(cfg);
+  v["tissue_plate_group"] = cfg.patient ? "5" : "0";  // group 5 is not drawn
   // cameras: an overview of arm and trocar, and a close-up of the incision from the side
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d overview_pos(1.05, -0.85, 0.75);
-  const Eigen::Vector3d overview_target(0.33, 0.0, 0.33);
+  Eigen::Vector3d overview_pos(1.05, -0.85, 0.75);
+  Eigen::Vector3d overview_target(0.33, 0.0, 0.33);
+  if (!cfg.scene_points_W.empty()) framedOverview(cfg.scene_points_W, overview_pos, overview_target);
   v["overview_camera_pos"] = vec(overview_pos);
   v["overview_camera_xyaxes"] = lookAtXyAxes(overview_pos, overview_target, up);
   const Eigen::Vector3d inc_pos = X_WR * Eigen::Vector3d(0.12, -0.2, 0.12);

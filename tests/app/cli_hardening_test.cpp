@@ -105,12 +105,12 @@ TEST(CliHardening, AStepBudgetRefusesARunThatWouldNotEnd) {
 
 TEST(CliHardening, ACsvOverItsBudgetIsRefusedBeforeTheRun) {
   ScratchDir tmp("hard_csv");
-  // a kinematic run at a 1e-5 s period for 60 s: 6e6 rows of 40 fields, 17 bytes each
+  // a kinematic run at a 1e-5 s period for 60 s: 6e6 rows of 41 fields, 17 bytes each
   const CommandResult r = rcmsim("run '" + kScenarios + "default.yaml' --param mode=kinematic "
                                  "--param control.period=1e-5 --param control.lambda=1000 "
                                  "--param duration=60 --out '" + (tmp / "o") + "'", tmp);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("output.log_every: a timeseries.csv of about 4.08 GB (6e+06 rows of 40 "
+  EXPECT_NE(r.err.find("output.log_every: a timeseries.csv of about 4.18 GB (6e+06 rows of 41 "
                        "columns"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("over the budget of 2 GB"), std::string::npos) << r.err;
   EXPECT_EQ(lineCount(r.err), 1);
@@ -130,7 +130,7 @@ TEST(CliHardening, ACsvOverItsBudgetIsRefusedBeforeTheRun) {
   const double columns = static_cast<double>(std::count(csv.begin(), csv.begin() + csv.find('\n'), ',') + 1);
   const double per_field = static_cast<double>(csv.size()) / (rows * columns);
   std::printf("default.yaml: %.0f rows of %.0f columns, %.2f bytes a field\n", rows, columns, per_field);
-  EXPECT_EQ(columns, 40.0);
+  EXPECT_EQ(columns, 41.0);
   EXPECT_GT(per_field, 14.0);
   EXPECT_LT(per_field, 17.0);
   // the other commands that write a run's CSV have the same budget: a case of `test`, and each

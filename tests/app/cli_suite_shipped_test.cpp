@@ -61,6 +61,7 @@ const std::map<std::string, std::string>& expectMetric() {
       {"path_error_rms", "insertion.path_error_m.rms"},      {"path_error_std", "insertion.path_error_m.std"},
       {"rcm_error_trocar_max", "insertion.rcm_error_trocar_m.max"},
       {"trocar_force_max", "insertion.trocar_force_n.max"},
+      {"clearance_min", "clearance.min_m"},
   };
   return m;
 }
@@ -76,8 +77,14 @@ TEST(CliSuite, ShippedExpectBandsAreAtMostOneAndAHalfTimesTheMeasuredFigure) {  
   EXPECT_GE(bands.size(), 35u);
   for (const Band& band : bands) {
     SCOPED_TRACE(band.file + ": expect." + band.key);
-    EXPECT_LE(band.band, 1.5 * band.measured * (1.0 + 1e-12));
-    EXPECT_GE(band.band, band.measured);
+    if (band.key == "clearance_min") {
+      // a least value: at least two thirds of the figure, and not above it
+      EXPECT_GE(band.band * 1.5, band.measured * (1.0 - 1e-12));
+      EXPECT_LE(band.band, band.measured);
+    } else {
+      EXPECT_LE(band.band, 1.5 * band.measured * (1.0 + 1e-12));
+      EXPECT_GE(band.band, band.measured);
+    }
     ASSERT_EQ(expectMetric().count(band.key), 1u) << "a band of a metric this test does not know";
     // the case's folder is the scenario's name
     const std::string text = readFile(kScenarios + band.file);
@@ -101,7 +108,7 @@ TEST(CliSuite, ShippedExpectBandsAreAtMostOneAndAHalfTimesTheMeasuredFigure) {  
     EXPECT_EQ(json.text("command.admissible"), std::optional<std::string>("true"));
     ++runs;
   }
-  EXPECT_EQ(runs, 12);
+  EXPECT_EQ(runs, 14);
 }
 
 TEST(CliSuite, ShippedScenariosPassAgainstTheirOwnBaseline) {

@@ -333,6 +333,10 @@ TEST(Runner, ACommandSourceIsScoredLikeTheControllerAndItsRowsAreTheCsvs) {
         EXPECT_EQ(std::stod(f), v) << "row " << i << " field " << j;
       }
     }
+    // a last field left empty (a NaN: no patient's clearance) ends the line with its comma
+    if (!line.empty() && line.back() == ',' && j < rows.rows[i].size()) {
+      EXPECT_TRUE(std::isnan(rows.rows[i][j++]));
+    }
     EXPECT_EQ(j, rows.rows[i].size());
     ++i;
   }

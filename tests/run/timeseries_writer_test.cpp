@@ -54,7 +54,7 @@ TEST(TimeseriesWriter, TheColumnCountIsTheHeadersAndARowsForSixAndSevenJoints) {
     const std::size_t n = TimeseriesWriter::formatRow(r, buf);
     EXPECT_EQ(static_cast<int>(std::count(buf, buf + n, ',')) + 1, TimeseriesWriter::columnCount(dof)) << dof;
   }
-  EXPECT_EQ(TimeseriesWriter::columnCount(7), 40);
+  EXPECT_EQ(TimeseriesWriter::columnCount(7), 41);
 }
 
 TEST(TimeseriesWriter, RowsRoundTripExactlyAndAppearOnlyAfterFinish) {

@@ -25,7 +25,7 @@ TEST(ScenarioYaml, EveryShippedScenarioRoundTripsToTheSameText) {
     EXPECT_EQ(pathPointsWorld(back), pathPointsWorld(s));
     ++n;
   }
-  EXPECT_EQ(n, 12);
+  EXPECT_EQ(n, 14);
 }
 
 TEST(ScenarioYaml, DefaultsAndOverridesAreWrittenOut) {

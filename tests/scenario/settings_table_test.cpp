@@ -56,7 +56,7 @@ TEST(SettingsTable, TheDocsKeyTablesAreTheTables) {
   EXPECT_EQ(settingsSections(),
             (std::vector<std::string>{"top-level", "kinematic", "control", "physics", "robot",
                                       "tool", "trocar", "path", "watchdog", "output", "sensing",
-                                      "disturbance", "expect"}));
+                                      "disturbance", "patient", "expect"}));
   for (const std::string& section : settingsSections()) {
     SCOPED_TRACE(section);
     // `rcmsim info --settings` prints the same text: paste it between the markers
@@ -89,8 +89,10 @@ TEST(SettingsTable, EveryRuleRefusesAValueThatBreaksIt) {
     if (s.per_joint) {
       bad = "[" + bad + ", 1, 1, 1, 1, 1, 1]";
       bad_key += "[0]";
-    } else if (s.components == 3) {
-      bad = "[0, " + bad + ", 0]";
+    } else if (s.components == 3 || s.components == 2) {
+      // the other components valid (sizes must be > 0)
+      const std::string ok = r.rfind("> 0", 0) == 0 ? "0.5" : "0";
+      bad = "[" + ok + ", " + bad + (s.components == 3 ? ", " + ok : "") + "]";
       bad_key += "[1]";
     }
     SCOPED_TRACE(s.key + "=" + bad);

@@ -81,6 +81,10 @@ class ControlStack final : public Controller {
   /// without lag; that feed-forward is never time-scaled for the path. A non-finite estimate is
   /// ignored (the last one stays). reset() returns to the nominal point at rest.
   void setIncisionEstimate(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& v_WR) override;
+  /// The clearance measured before the next step: the clearance task (ClearanceTask, below the
+  /// RCM and path tasks, in their redundancy; enforce mode) acts on it while the part is nearer
+  /// than config.clearance_distance. reset() forgets it.
+  void setClearance(const ClearanceReading& reading) override { clearance_ = reading; }
   /// The windowed distance (m) from p_W, a point in the path's nominal frame (the tip minus the
   /// incision's offset from nominal), to the path, without moving the follower.
   double pathDistance(const Eigen::Vector3d& p_W) const override;
@@ -174,6 +178,8 @@ class ControlStack final : public Controller {
   SpeedScaling scaling_{};
   SpeedScaling handover_scale_{};  // fades the last approach command's secondary part out
   CornerPlan corner_;
+  ClearanceTask clearance_task_;
+  ClearanceReading clearance_{};
   // workspace: written before it is read in every step
   InsertionGeometry geometry_{};
   JointMappingSettings mapping_;

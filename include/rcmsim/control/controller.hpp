@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/control/clearance_task.hpp"
 #include "rcmsim/control/controller_config.hpp"
 #include "rcmsim/control/path.hpp"
 #include "rcmsim/control/rate_limiter.hpp"
@@ -83,6 +84,9 @@ class Controller {
   virtual bool settling() const { return false; }
   /// The incision point is estimated at p_WR (m, world), moving at v_WR (m/s, world).
   virtual void setIncisionEstimate(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& v_WR) = 0;
+  /// The arm's clearance to the patient and table as measured before this step (scenarios with
+  /// a patient; docs/patient.md). A controller without a clearance task ignores it.
+  virtual void setClearance(const ClearanceReading& reading) { (void)reading; }
   /// The incision point the controller targets now (m, world).
   virtual const Eigen::Vector3d& incisionPoint() const = 0;
   /// The nominal incision point it was built with (m, world).

@@ -65,6 +65,10 @@ struct ControllerConfig {
   double dls_max_damping{0.05};      ///< m (mixed units of J), damping at a singular configuration
   double dls_sigma_threshold{0.05};  ///< m, smallest singular value of J_E below which damping starts
   double joint_limit_gain{0.2};      ///< 1/s, self-motion gain pulling joints to mid-range
+  double clearance_distance{0.05};   ///< m, the clearance task acts on a part nearer than this to
+                                     ///< the patient or table (ControlStack::setClearance)
+  double clearance_gain{2.0};        ///< 1/s, its gain: the part moves away at up to gain *
+                                     ///< (distance - clearance); 0: off
   // command limits (docs/command-limits.md); the defaults keep the paper's unlimited controller
   LimitMode limit_mode{LimitMode::Report};  ///< Enforce: scale the secondary task, cap the
                                             ///< approach, rate-limit the command; Report: none

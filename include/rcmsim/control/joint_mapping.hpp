@@ -55,6 +55,8 @@ class DampedInverse {
   void apply(const Twist& tau_E, JointVector& qd) const;
   /// The self-motion (I - J^# J) qd0 (rad/s) of the last factor().
   const JointVector& selfMotion() const { return qd_null_; }
+  /// J^# of the last factor() (dof x 6).
+  const ArmJacobianInverse& pseudoInverse() const { return J_pinv_; }
 
  private:
   ArmJacobianInverse J_pinv_;  // dof x 6

@@ -64,6 +64,14 @@ struct RunMetrics {
   long long perturbations{0};          ///< pushes from outside (a viewer's Ctrl+drag)
   double perturbation_time_s{0.0};     ///< s, time under a push
   long long settle_steps{0};           ///< steps after the path's end that fade its motion out
+  /// the arm's smallest clearance to the patient and table over the run (patient only)
+  struct Clearance {
+    bool measured{false};  ///< the scenario has a patient
+    double min_m{0.0};     ///< m, the smallest distance (signed: < 0 inside)
+    std::string link;      ///< the part: an arm link's name, "flange" or "tool"
+    std::string body;      ///< "table" or "abdomen"
+    double t_s{0.0};       ///< s, when
+  } clearance;
   /// All three ratios <= 1.
   bool admissible() const {
     return max_velocity_ratio <= 1.0 + 1e-9 && max_acceleration_ratio <= 1.0 + 1e-9 &&

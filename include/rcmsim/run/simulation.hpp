@@ -124,6 +124,8 @@ class Simulation {
   const std::string& modelDir() const { return model_dir_; }
   /// The world stepped.
   Plant& plant() { return *plant_; }
+  /// The clearance monitor (null without a patient).
+  const sim::ClearanceMonitor* clearanceMonitor() const { return clearance_.get(); }
 
  private:
   struct Episode;
@@ -133,6 +135,7 @@ class Simulation {
   void sense();
   bool stopStep();
   void measureTruth(bool by_kinematics);
+  void measureClearance();
   void accumulate();
   void checkEnd();
   void finish();
@@ -146,6 +149,7 @@ class Simulation {
   std::unique_ptr<control::CommandedController> commanded_;
   sim::MjModelShared world_;
   std::unique_ptr<Plant> plant_;
+  std::unique_ptr<sim::ClearanceMonitor> clearance_;  // with a patient
   double t_end_{0.0};
   long long last_step_{0};
   bool need_truth_{false};

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "rcmsim/control/controller.hpp"
+#include "rcmsim/sim/clearance_monitor.hpp"
 #include "rcmsim/sim/dynamic_plant.hpp"
 
 namespace rcmsim::run {
@@ -40,6 +41,8 @@ struct Truth {
   /// (NaN: kinematic)
   std::array<double, 5> trocar_q{};
   double perturbation_n{0.0};  ///< N, an outside push's force over the last period (0: none)
+  /// the arm's clearance to the patient and table at this step (null: no patient)
+  const sim::ClearanceSample* clearance{nullptr};
 };
 
 /// One control step k at t_s = k * control.period, after the controller and before the plant

@@ -38,6 +38,7 @@ struct TimeseriesRow {
   /// the trocar's joints: trocar_x, _y, _z (m) and tilt_x, _y (rad) (NaN in kinematic mode)
   std::array<double, 5> trocar_q{};
   double perturbation_n{0.0};         ///< N, a push from outside over the last period
+  double clearance_m{0.0};            ///< m, the arm's clearance to patient and table (NaN: none)
 };
 
 /// Writes "<dir>/timeseries.csv" through an AtomicFile: the file gets its final name on

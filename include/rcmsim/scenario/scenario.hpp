@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/control/patient_geometry.hpp"
 #include "rcmsim/control/command_limits.hpp"
 #include "rcmsim/control/controller_config.hpp"
 #include "rcmsim/scenario/param_override.hpp"
@@ -236,6 +237,24 @@ struct ExpectConfig {
   std::optional<bool> admissible;           // the command respected every limit (true)
   std::optional<double> rcm_drift_slope_max;  // m/s, least-squares slope of the RCM error
   std::optional<double> rcm_drift_ratio_max;  // 1, RMS last tenth / RMS first tenth
+  std::optional<double> clearance_min;      // m, the smallest clearance to patient and table
+};
+
+/// `patient:` section: an operating table and the patient's abdomen on it (docs/patient.md).
+/// Frame P: the centre of the abdomen's base on the table top, z up, x across the table, y along
+/// it; placed relative to the arm's base (robot.base_pose), so that port and arm placement can be
+/// swept. With `enabled`, trocar.position is the abdomen's surface point above `port`, and
+/// trocar.normal its surface normal unless the file gives one.
+struct PatientConfig {
+  bool enabled{false};  // off: the tissue plate alone, as before
+  PoseConfig pose{Eigen::Vector3d(0.55, 0.0, 0.13), Eigen::Vector3d::Zero()};  // P in the base frame
+  Eigen::Vector3d table_size{0.6, 1.9, 0.13};   // m, the table box in P (z: from its top down)
+  Eigen::Vector2d table_offset{0.0, 0.0};       // m, P: the table top's centre (x, y)
+  Eigen::Vector3d abdomen_size{0.16, 0.2, 0.12};  // m, the abdomen's semi-axes in P
+  Eigen::Vector2d port{0.0, 0.0};               // m, P: the port's (x, y) on the abdomen
+  double port_exclusion{0.05};                  // m, the tool's clearance ignores its shaft
+                                                // this close above the incision (the trocar's
+                                                // cannula and housing outside the skin)
 };
 
 /// One simulation run. Every field has its default; only `path` is required in a file.
@@ -255,6 +274,7 @@ struct Scenario {
   ExpectConfig expect;
   SensingConfig sensing;
   DisturbanceConfig disturbance;
+  PatientConfig patient;
   int seed{1};  // every random draw of the run (sensing noise) comes from this seed (>= 0)
 
   std::string source{"<scenario>"};      // file the scenario came from (for messages)
@@ -268,6 +288,10 @@ struct Scenario {
   /// The tool as the control core sees it (axis along the flange z-axis).
   control::ToolModel toolModel() const;
 };
+
+/// The patient's geometry in the world: patient.pose after robot.base_pose (whether or not
+/// patient.enabled).
+control::PatientGeometry patientGeometry(const Scenario& s);
 
 /// The YAML spelling of an enum value ("kinematic", "pose", "analytic", "trocar", "helix", ...).
 const char* toString(Mode v);

@@ -4,8 +4,10 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rcmsim/control/arm_model.hpp"
+#include "rcmsim/control/patient_geometry.hpp"
 
 namespace rcmsim::sim {
 
@@ -33,6 +35,11 @@ struct WorldConfig {
   std::string arm_assets;
   std::string arm_bodies;
   std::string arm_actuators;
+  /// The patient on the table (docs/patient.md); unset: none, the tissue plate is drawn instead.
+  std::optional<control::PatientGeometry> patient;
+  /// m, world: points the overview camera frames (the arm at its start, the path, the patient);
+  /// empty: the fixed overview camera of a scene without them.
+  std::vector<Eigen::Vector3d> scene_points_W;
   /// rad, initial joint angles, one per arm joint (base to tip); must lie inside their ranges
   control::JointVector q_initial;
 
