@@ -118,7 +118,7 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
   rcm_error_max: 2.9e-6          # m, measured 1.94e-06
-  rcm_error_rms: 5.3e-7          # m, measured 3.58e-07
+  rcm_error_rms: 5.3e-7          # m, measured 3.59e-07
   path_error_rms: 7.6e-6         # m, measured 5.12e-06
   trocar_force_max: 0.2          # N, measured 0.138
   # the nearest part is the flange, on the tool axis: no redundancy moves it; without the task

@@ -64,6 +64,7 @@ LENGTHS = {
     "displacement_max": ins("trocar_displacement_m", "max"),
     "rcm_trocar_max": ins("rcm_error_trocar_m", "max"), "rcm_trocar_rms": ins("rcm_error_trocar_m", "rms"),
     "estimate_max": ins("incision_estimate_error_m", "max"),
+    "clearance_min": lambda m: (m.get("clearance") or {}).get("min_m"),
 }
 
 
@@ -96,6 +97,8 @@ OTHERS = {
     "net_steps": lambda m: "%d" % m["command"]["limited_steps"],
     "admissible": lambda m: "yes" if m["command"]["admissible"] else "no",
     "end": end_text,
+    "clearance_part": lambda m: ("%s (%s)" % (m["clearance"]["link"], m["clearance"]["body"])
+                                 if m.get("clearance") else "-"),
 }
 SCALE = {"m": (1.0, ""), "mm": (1e3, " mm"), "um": (1e6, " µm")}
 
@@ -207,6 +210,7 @@ EXPECT_KEYS = {
     "path_error_rms": LENGTHS["path_rms"], "path_error_std": LENGTHS["path_std"],
     "path_error_max": LENGTHS["path_max"],
     "trocar_force_max": ins("trocar_force_n", "max"),
+    "clearance_min": LENGTHS["clearance_min"],
 }
 MEASURED = re.compile(r"^(\s+)(\w+):(\s*\S+\s*#.*?measured )(\S+)(.*)$")
 

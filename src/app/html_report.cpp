@@ -119,7 +119,7 @@ void writeRunReport(const std::string& dir, const scenario::Scenario& s, const r
   row("control steps", std::to_string(m.control_steps));
   h << "</table>\n<h2>Figures</h2>\n";
   int figures = 0;
-  for (const char* name : {"errors", "path", "force"}) {
+  for (const char* name : {"errors", "path", "force", "clearance"}) {
     const fs::path svg = fs::path(dir) / (std::string(name) + ".svg");
     if (!fs::is_regular_file(svg)) continue;
     h << "<figure id=\"fig-" << name << "\">" << inlineSvg(svg) << "<figcaption>" << name

@@ -1,6 +1,8 @@
 #include "rcmsim/app/plot_collector.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace rcmsim::app {
 
@@ -13,6 +15,7 @@ PlotCollector::PlotCollector(long long expected_steps, long long max_samples) {
   series.trocar_force_n.reserve(n);
   series.trocar_displacement_m.reserve(n);
   series.p_WT.reserve(n);
+  series.clearance_m.reserve(n);
 }
 
 void PlotCollector::onStep(const run::StepSample& s) {
@@ -27,6 +30,8 @@ void PlotCollector::onStep(const run::StepSample& s) {
   series.trocar_force_n.push_back(s.truth.trocar_force_n);
   series.trocar_displacement_m.push_back(s.truth.trocar_displacement_m);
   series.p_WT.push_back(s.truth.p_WT);
+  series.clearance_m.push_back(s.truth.clearance != nullptr ? s.truth.clearance->distance_m
+                                                            : std::numeric_limits<double>::quiet_NaN());
 }
 
 bool writeRunFigures(const std::string& dir, const PlotCollector& c,
@@ -36,6 +41,10 @@ bool writeRunFigures(const std::string& dir, const PlotCollector& c,
   plot::writeErrorFigure(dir, c.series);
   plot::writePathFigure(dir, path_W, c.series, origin_W);
   if (with_force) plot::writeForceFigure(dir, c.series);
+  const auto& cl = c.series.clearance_m;
+  if (std::any_of(cl.begin(), cl.end(), [](double v) { return std::isfinite(v); })) {
+    plot::writeClearanceFigure(dir, c.series);
+  }
   return true;
 }
 

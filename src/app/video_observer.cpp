@@ -74,6 +74,12 @@ render::OverlayState overlayOf(const run::StepSample& s) {
   o.rcm_error_m = s.truth.rcm_error_m;
   o.path_error_m = s.truth.path_error_m;
   o.p_WT = s.truth.p_WT;
+  if (s.truth.clearance != nullptr && std::isfinite(s.truth.clearance->distance_m)) {
+    o.has_clearance = true;
+    o.clearance_m = s.truth.clearance->distance_m;
+    o.clearance_a_W = s.truth.clearance->p_W_part;
+    o.clearance_b_W = s.truth.clearance->p_W_body;
+  }
   return o;
 }
 

@@ -203,6 +203,36 @@ void writeForceFigure(const std::string& dir, const RunSeries& r, const std::str
              dataBlock("f", cols), p.str(), size);
 }
 
+void writeClearanceFigure(const std::string& dir, const RunSeries& r, const std::string& stem,
+                          const FigureSize& size) {
+  const std::size_t n = r.t_s.size();
+  if (n < 2 || r.clearance_m.size() != n) {
+    throw PlotError("clearance figure: need at least 2 samples of time and clearance");
+  }
+  // the thinning keeps peaks: of the negated clearance, so that its minima stay
+  std::vector<double> neg(n);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    any = any || std::isfinite(r.clearance_m[i]);
+    neg[i] = std::isfinite(r.clearance_m[i]) ? -r.clearance_m[i] : 0.0;
+  }
+  if (!any) throw PlotError("clearance figure: no clearance was measured (no patient)");
+  std::vector<std::vector<double>> cols(2);
+  for (std::size_t i : thinKeepingPeaks(neg, 0, n, kMaxPoints)) {
+    cols[0].push_back(r.t_s[i]);
+    cols[1].push_back(1e3 * r.clearance_m[i]);
+  }
+  std::ostringstream p;
+  p << "  set grid lc rgb \"#dddddd\"\n  set key top left\n"
+    << "  set xlabel \"time [s]\"\n" << switchArrow(r.t_switch_s)
+    << "  set title \"the arm's clearance to the patient and the table (its nearest part)\"\n"
+    << "  set ylabel \"clearance [mm]\"\n"
+    << "  plot $c using 1:2 with lines lw 1.5 lc rgb \"#e0560d\" title \"smallest distance\"\n"
+    << "  unset arrow 1\n  unset label 1\n";
+  drawFigure(dir, stem, "rcmsim clearance: the arm's smallest distance to patient and table (mm) over time",
+             dataBlock("c", cols), p.str(), size);
+}
+
 void writeCompareFigure(const std::string& dir,
                         const std::vector<std::pair<std::string, const RunSeries*>>& runs,
                         const std::string& stem, const FigureSize& size) {

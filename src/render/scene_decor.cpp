@@ -116,6 +116,12 @@ void SceneDecor::setVisible(bool path, bool trace, bool incision) {
   show_incision_ = incision;
 }
 
+void SceneDecor::setClearanceLine(bool show, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
+  has_clearance_ = show && a_W.allFinite() && b_W.allFinite();
+  clearance_a_W_ = a_W;
+  clearance_b_W_ = b_W;
+}
+
 int SceneDecor::appendTo(mjvScene* scn) const {
   const int before = scn->ngeom;
   // reference path as a polyline
@@ -136,6 +142,11 @@ int SceneDecor::appendTo(mjvScene* scn) const {
         return scn->ngeom - before;
       }
     }
+  }
+  // the arm's nearest pair to the patient or the table
+  if (has_clearance_ &&
+      !addLine(scn, style_.clearance_rgba, style_.line_width_px, clearance_a_W_, clearance_b_W_)) {
+    return scn->ngeom - before;
   }
   // incision marker sphere
   if (show_incision_ && has_incision_) {

@@ -63,9 +63,15 @@ void SceneDrawer::draw(mjData* d, const mjrRect& viewport, mjrContext* con,
     char path[32];
     formatLengthUm(overlay->rcm_error_m, rcm, sizeof(rcm));
     formatLengthUm(overlay->path_error_m, path, sizeof(path));
-    std::snprintf(labels_, sizeof(labels_), "time\nphase\nRCM error\npath error");
-    std::snprintf(values_, sizeof(values_), "%.3f s\n%s\n%s\n%s", overlay->t_s,
-                  overlay->phase ? overlay->phase : "", rcm, path);
+    if (overlay->has_clearance) {
+      std::snprintf(labels_, sizeof(labels_), "time\nphase\nRCM error\npath error\nclearance");
+      std::snprintf(values_, sizeof(values_), "%.3f s\n%s\n%s\n%s\n%.1f mm", overlay->t_s,
+                    overlay->phase ? overlay->phase : "", rcm, path, 1e3 * overlay->clearance_m);
+    } else {
+      std::snprintf(labels_, sizeof(labels_), "time\nphase\nRCM error\npath error");
+      std::snprintf(values_, sizeof(values_), "%.3f s\n%s\n%s\n%s", overlay->t_s,
+                    overlay->phase ? overlay->phase : "", rcm, path);
+    }
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, left, labels_, values_, con);
   }
 

@@ -90,6 +90,7 @@ bool VideoRecorder::update(double t_s, mjData* d, const OverlayState& overlay) {
     s.next_frame = 0;
   }
   s.decor.pushTipPoint(overlay.p_WT);
+  s.decor.setClearanceLine(overlay.has_clearance, overlay.clearance_a_W, overlay.clearance_b_W);
 
   // frames due up to now: k with t0 + k / fps <= t (a small slack absorbs rounding of t)
   const double k_now = std::floor((t_s - s.t0_s) * s.config.fps + 1e-6);

@@ -21,7 +21,24 @@ std::vector<std::string> geometryWarnings(const Scenario& s) {
       worst = i;
     }
   }
-  if (reach > kTissuePlateHalfSide) {
+  // with a patient the tissue is the abdomen (no plate): a path point outside it runs through
+  // nothing
+  if (s.patient.enabled) {
+    const control::PatientGeometry g = patientGeometry(s);
+    const std::vector<Eigen::Vector3d> p_W = pathPointsWorld(s);
+    for (std::size_t i = 1; i < p_W.size(); ++i) {
+      if (g.insideAbdomen(p_W[i])) continue;
+      const bool given = (s.path.type == PathType::kPolyline || s.path.type == PathType::kCsv) &&
+                         s.path.corner_radius == 0.0;
+      const std::string key = given ? "path.points[" + std::to_string(i) + "]" : std::string("path");
+      std::snprintf(buf, sizeof buf,
+                    "%s: warning: %s: the path leaves the patient's abdomen (%.4g m from its "
+                    "surface, outside)",
+                    s.source.c_str(), key.c_str(), g.abdomenDistance(p_W[i]).distance_m);
+      out.emplace_back(buf);
+      break;
+    }
+  } else if (reach > kTissuePlateHalfSide) {
     // a given point by its index; a generated or rounded path's points are not the file's
     const bool given = (s.path.type == PathType::kPolyline || s.path.type == PathType::kCsv) &&
                        s.path.corner_radius == 0.0;

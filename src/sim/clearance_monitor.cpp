@@ -62,6 +62,8 @@ ClearanceMonitor::ClearanceMonitor(const mjModel* m, const WorldLayout& layout,
   part_moved_by_.push_back(layout.dof);
   addGeom(layout.tool_geom, static_cast<int>(part_names_.size()) - 1);
   sets_.back().shaft = true;
+  sets_.back().half_length = m->geom_size[3 * layout.tool_geom + 1];
+  sets_.back().p_G.reserve(sets_.back().p_G.size() + 1);
   order_.reserve(sets_.size());
 }
 
@@ -186,8 +188,14 @@ void ClearanceMonitor::measure(const control::JointVector& q, const Eigen::Vecto
     const Eigen::Vector3d a_P = s.X_PG.linear().col(2);
     const double s_R = (p_P_incision - s.X_PG.translation()).dot(a_P);
     const double side = (p_P_flange - s.X_PG.translation()).dot(a_P) >= s_R ? 1.0 : -1.0;
-    for (const Eigen::Vector3d& p_G : s.p_G) {
-      if (s.shaft && side * (p_G.z() - s_R) < port_exclusion_m_) continue;
+    // the shaft's points, and the exact end of its counted part (so that a sample leaving the
+    // counted part does not make the distance jump by the sample spacing)
+    const double z_end = s_R + side * port_exclusion_m_;
+    const bool end_point = s.shaft && std::abs(z_end) <= s.half_length;
+    const std::size_t count = s.p_G.size() + (end_point ? 1 : 0);
+    for (std::size_t j = 0; j < count; ++j) {
+      const Eigen::Vector3d p_G = j < s.p_G.size() ? s.p_G[j] : Eigen::Vector3d(0.0, 0.0, z_end);
+      if (s.shaft && j < s.p_G.size() && side * (p_G.z() - s_R) < port_exclusion_m_) continue;
       const Eigen::Vector3d p_P = s.X_PG * p_G;
       control::ObstacleDistance od;
       od.distance_m = std::numeric_limits<double>::infinity();

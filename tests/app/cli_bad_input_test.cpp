@@ -165,6 +165,17 @@ TEST(CliBadInput, LegalButUnlikelyGeometryIsWarnedOfAndStillRuns) {
   EXPECT_EQ(wide.status, 0) << wide.err;
   EXPECT_NE(wide.err.find("warning: path.points[2]: the path reaches 0.09 m across the tissue"),
             std::string::npos) << wide.err;
+  // with a patient: a path that leaves the abdomen through its curved side (20 mm below the top
+  // the dome is 88 mm wide each way in x), and none for the shipped abdomen
+  const CommandResult out_of_body = rcmsim(
+      "validate '" + kScenarios + "abdomen.yaml' --param 'path.corner_radius=0' --param "
+      "'path.points=[[0, 0, 0], [0, 0, -0.01], [0.1, 0, -0.02]]'", tmp);
+  EXPECT_EQ(out_of_body.status, 0) << out_of_body.err;
+  EXPECT_NE(out_of_body.err.find("warning: path.points[2]: the path leaves the patient's abdomen"),
+            std::string::npos) << out_of_body.err;
+  const CommandResult in_body = rcmsim("validate '" + kScenarios + "abdomen.yaml'", tmp);
+  EXPECT_EQ(in_body.status, 0) << in_body.err;
+  EXPECT_EQ(in_body.err.find("warning"), std::string::npos) << in_body.err;
   // the incision below the arm's base
   const CommandResult low = rcmsim("validate " + scenario +
                                        " --param 'robot.base_pose={xyz: [0, 0, 0.3], rpy: [0, 0, 0]}'",

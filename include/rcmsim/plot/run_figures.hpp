@@ -18,6 +18,7 @@ struct RunSeries {
   std::vector<double> trocar_force_n;         ///< N (NaN in kinematic mode)
   std::vector<double> trocar_displacement_m;  ///< m (NaN in kinematic mode)
   std::vector<Eigen::Vector3d> p_WT;          ///< m, tool tip in the world
+  std::vector<double> clearance_m;            ///< m, the arm to patient and table (NaN: none)
   double t_switch_s{-1.0};                    ///< s, first insertion step (< 0: never)
   /// Index of the first insertion sample (size() when there is none).
   std::size_t insertionBegin() const;
@@ -38,6 +39,10 @@ void writePathFigure(const std::string& dir, const std::vector<Eigen::Vector3d>&
 
 /// `<stem>.*`: the trocar force (N) and the trocar's displacement from its anchor (um) over
 /// time, the phase switch marked. Throws PlotError when no force was measured (kinematic).
+/// `<stem>.*`: the arm's clearance to the patient and the table (mm) over time, the phase switch
+/// marked. Throws PlotError when none was measured (no patient).
+void writeClearanceFigure(const std::string& dir, const RunSeries& run,
+                          const std::string& stem = "clearance", const FigureSize& size = {1200, 400});
 void writeForceFigure(const std::string& dir, const RunSeries& run, const std::string& stem = "force",
                       const FigureSize& size = {1200, 600});
 

@@ -15,6 +15,11 @@ struct OverlayState {
   double rcm_error_m{0.0};   ///< m, distance of the tool axis from the incision point
   double path_error_m{0.0};  ///< m, distance of the tool tip from the reference path
   Eigen::Vector3d p_WT{Eigen::Vector3d::Zero()};  ///< m, tool tip position in world
+  /// the arm's nearest pair to the patient or table (a scenario with a patient)
+  bool has_clearance{false};
+  double clearance_m{0.0};                               ///< m, its distance
+  Eigen::Vector3d clearance_a_W{Eigen::Vector3d::Zero()};  ///< m, world: the arm's point
+  Eigen::Vector3d clearance_b_W{Eigen::Vector3d::Zero()};  ///< m, world: the obstacle's point
 };
 
 /// Writes a length in metres as "12.3 um" (below 1 mm) or "1.234 mm" into buf (no allocation).

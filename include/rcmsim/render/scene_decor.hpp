@@ -14,6 +14,7 @@ struct DecorStyle {
   std::array<float, 4> path_rgba{0.05f, 0.85f, 0.10f, 1.0f};      ///< reference path, green
   std::array<float, 4> trace_rgba{1.00f, 0.15f, 0.85f, 1.0f};     ///< tool-tip trace, magenta
   std::array<float, 4> incision_rgba{1.00f, 0.85f, 0.00f, 1.0f};  ///< incision marker, yellow
+  std::array<float, 4> clearance_rgba{1.00f, 0.35f, 0.05f, 1.0f};  ///< the closest-link line, orange
   double line_width_px{3.0};        ///< px, width of path and trace lines (> 0)
   double incision_radius_m{0.006};  ///< m, radius of the incision marker sphere (> 0)
 
@@ -33,7 +34,7 @@ class SceneDecor {
   static constexpr int kMaxPathSegments = 1000;
   static constexpr int kTraceCapacity = 1000;
   /// Upper bound on the number of geoms appendTo() adds.
-  static constexpr int kMaxGeoms = kMaxPathSegments + kTraceCapacity + 1;
+  static constexpr int kMaxGeoms = kMaxPathSegments + kTraceCapacity + 2;
 
   /// Creates empty decorations; trace_min_spacing_m (m, >= 0) thins the tip trace.
   explicit SceneDecor(const DecorStyle& style = {}, double trace_min_spacing_m = 2e-4);
@@ -44,6 +45,9 @@ class SceneDecor {
   void setIncisionPoint(const Eigen::Vector3d& p_WR);
   /// Removes the incision marker.
   void clearIncisionPoint();
+  /// The line from the arm's nearest point a_W to the patient's or table's b_W (world, m);
+  /// `show` false removes it.
+  void setClearanceLine(bool show, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W);
   /// Adds a tool-tip point to the trace ring (world, m); never allocates.
   void pushTipPoint(const Eigen::Vector3d& p_WT);
   /// Empties the tip trace.
@@ -67,6 +71,8 @@ class SceneDecor {
   double trace_min_spacing_m_;
   std::vector<Eigen::Vector3d> path_W_;  // capacity kMaxPathSegments + 1
   int path_count_{0};
+  bool has_clearance_{false};
+  Eigen::Vector3d clearance_a_W_{Eigen::Vector3d::Zero()}, clearance_b_W_{Eigen::Vector3d::Zero()};
   std::vector<Eigen::Vector3d> trace_W_;  // ring, capacity kTraceCapacity
   int trace_head_{0};                     // index of the next write
   int trace_count_{0};

@@ -65,6 +65,7 @@ class ClearanceMonitor {
     Eigen::Vector3d centre_G{Eigen::Vector3d::Zero()};
     double bound{0.0};                 // bounding radius about centre_G, radius included
     bool shaft{false};                 // the tool shaft: points along its local z
+    double half_length{0.0};           // the shaft's half length (m)
     // per step: the geom's pose in the patient frame, the set's lower bounds to each obstacle
     Eigen::Isometry3d X_PG{Eigen::Isometry3d::Identity()};
     double lb_table{0.0}, lb_abdomen{0.0};
