@@ -1,6 +1,7 @@
 #include "rcmsim/viewer/hud_text.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 
 #include "rcmsim/render/overlay_state.hpp"
@@ -57,6 +58,12 @@ void formatHud(const HudValues& v, char* labels, std::size_t labels_size, char* 
                 "%s\n%.3f / %.3f s\n%s\n%s\n%s\n%s\n%.3f\n%s / %s / %s\n%lld\n%s\n%s\n%s\n%s",
                 v.state, v.t_s, v.t_end_s, v.phase, rcm, path, force, v.speed_scale, vr, ar, jr,
                 v.limited_steps, push, speed, rt, v.selected[0] ? v.selected : "-");
+  // a scenario with a patient: its clearance last
+  if (std::isfinite(v.clearance_m)) {
+    const std::size_t nl = std::strlen(labels), nv = std::strlen(values);
+    if (nl < labels_size) std::snprintf(labels + nl, labels_size - nl, "\nclearance");
+    if (nv < values_size) std::snprintf(values + nv, values_size - nv, "\n%.1f mm", 1e3 * v.clearance_m);
+  }
 }
 
 const char* helpLabels(bool replay) {

@@ -102,6 +102,7 @@ class LiveSource final : public ViewSource {
       v.trocar_force_n = x.truth.trocar_force_n;
       v.speed_scale = x.belief.control->speed_scale;
       v.perturbation_n = x.truth.perturbation_n;
+      if (x.truth.clearance != nullptr) v.clearance_m = x.truth.clearance->distance_m;
     } else {
       v.phase = "approach";
       v.path_error_m = kNaN;
@@ -277,6 +278,10 @@ class LiveSource final : public ViewSource {
         std::printf("view: phase %s at t = %.4f s\n", control::toString(phase_), x.t_s);
       }
       decor_.pushTipPoint(x.truth.p_WT);
+      if (x.truth.clearance != nullptr) {
+        decor_.setClearanceLine(std::isfinite(x.truth.clearance->distance_m), x.truth.clearance->p_W_part,
+                                x.truth.clearance->p_W_body);
+      }
       if (x.t_s + 1e-9 >= next_figure_t_) {
         figure_->push(x.t_s, x.truth.rcm_error_m, x.truth.path_error_m);
         next_figure_t_ += 1.0 / kFigureFps;

@@ -59,6 +59,16 @@ TEST(HudText, EachLabelHasItsValue) {
   EXPECT_EQ(value("speed"), "4x");
   EXPECT_EQ(value("rate"), "0.98x real time");
   EXPECT_EQ(value("selected"), "link4");
+  EXPECT_EQ(value("clearance"), "<no label clearance>");  // no patient: no line
+  v.clearance_m = 0.04186;
+  formatHud(v, labels, sizeof labels, values, sizeof values);
+  {
+    const auto lc = lines(labels), xc = lines(values);
+    ASSERT_EQ(lc.size(), xc.size());
+    EXPECT_EQ(lc.back(), "clearance");
+    EXPECT_EQ(xc.back(), "41.9 mm");
+  }
+  v.clearance_m = std::nan("");
 
   // what does not apply: "-"
   v.path_error_m = std::nan("");

@@ -1,6 +1,8 @@
 // The viewer's heads-up display as text: what a live run or a replay shows at one instant.
 #pragma once
 
+#include <limits>
+
 #include <cstddef>
 
 namespace rcmsim::viewer {
@@ -25,6 +27,8 @@ struct HudValues {
   double speed{1.0};               ///< the replay or run speed factor (+inf: as fast as it can)
   double realtime_factor{0.0};     ///< simulated s per wall s over the last second (NaN: none)
   const char* selected{""};        ///< the selected body's name ("" none)
+  /// m, the arm's clearance to the patient and table (NaN: no patient; the line is left out)
+  double clearance_m{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// Writes the HUD's labels and values, one line each, into the two buffers (as mjr_overlay
