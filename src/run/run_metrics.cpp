@@ -175,6 +175,15 @@ std::string metricsToJson(const RunMetrics& m) {
     w.key("link").value(m.clearance.link);
     w.key("body").value(m.clearance.body);
     w.key("t").value(m.clearance.t_s);
+    w.key("parts").beginObject();
+    for (const RunMetrics::Clearance::Part& p : m.clearance.parts) {
+      w.key(p.name).beginObject();
+      w.key("min_m").value(p.min_m);
+      w.key("body").value(p.body);
+      w.key("t").value(p.t_s);
+      w.endObject();
+    }
+    w.endObject();
     w.endObject();
   } else {
     w.key("clearance").null();

@@ -190,6 +190,7 @@ void Simulation::reset(std::optional<int> seed) {
   m.end_reason = "duration";
   m.controller = controller_->name();
   m.clearance.measured = clearance_ != nullptr;
+  if (clearance_) clearance_->resetPartMinima();
   m.clearance.min_m = std::numeric_limits<double>::infinity();
   ep_->p_WR_nominal = s.trocar.position;
   ep_->obs.q = &ep_->q_sensed;
@@ -390,7 +391,9 @@ void Simulation::measureTruth(bool by_kinematics) {
 
 void Simulation::measureClearance() {
   Episode& e = *ep_;
-  clearance_->measure(e.q, plant_->incisionNow(), e.clearance);
+  // every part's own minimum at 100 Hz (its distance to within what it moves in 10 ms), the
+  // nearest pair every step
+  clearance_->measure(e.q, plant_->incisionNow(), e.clearance, e.k % 10 == 0, e.t);
   RunMetrics::Clearance& c = e.m.clearance;
   const sim::ClearanceSample& near = e.clearance.nearest;
   if (near.distance_m < c.min_m) {
@@ -560,6 +563,12 @@ RunMetrics Simulation::result() const {
       e.in_insertion && insertion_steps > 0 ? static_cast<double>(insertion_steps) * period : 0.0;
   if (m.clearance.measured && e.clearance_min_part >= 0) {
     m.clearance.link = clearance_->partNames()[static_cast<std::size_t>(e.clearance_min_part)];
+    m.clearance.parts.clear();
+    for (std::size_t i = 0; i < clearance_->partNames().size(); ++i) {
+      const sim::ClearanceMonitor::PartMinimum& p = clearance_->partMinima()[i];
+      if (!std::isfinite(p.min_m)) continue;
+      m.clearance.parts.push_back({clearance_->partNames()[i], p.min_m, control::toString(p.body), p.t_s});
+    }
   }
   m.completed = m.abort_reason.empty();
   if (!m.completed) m.end_reason = "abort";

@@ -65,6 +65,11 @@ ClearanceMonitor::ClearanceMonitor(const mjModel* m, const WorldLayout& layout,
   sets_.back().half_length = m->geom_size[3 * layout.tool_geom + 1];
   sets_.back().p_G.reserve(sets_.back().p_G.size() + 1);
   order_.reserve(sets_.size());
+  part_min_.resize(part_names_.size());
+}
+
+void ClearanceMonitor::resetPartMinima() {
+  for (PartMinimum& p : part_min_) p = PartMinimum{};
 }
 
 void ClearanceMonitor::addGeom(int g, int part) {
@@ -140,7 +145,7 @@ void ClearanceMonitor::addGeom(int g, int part) {
 }
 
 void ClearanceMonitor::measure(const control::JointVector& q, const Eigen::Vector3d& p_W_incision,
-                               ClearanceMeasurement& out) {
+                               ClearanceMeasurement& out, bool parts, double t_s) {
   mjData* d = d_.get();
   for (int i = 0; i < layout_.dof; ++i) d->qpos[layout_.arm_qpos[i]] = q[i];
   mj_kinematics(m_, d);
@@ -176,11 +181,14 @@ void ClearanceMonitor::measure(const control::JointVector& q, const Eigen::Vecto
     // a set that can lower neither minimum is skipped; sorted, so neither can any later one
     // that is not the arm's
     const bool for_arm = !s.shaft;
-    if (lb >= all.distance_m && (!for_arm || lb >= arm.distance_m)) {
-      if (lb >= arm.distance_m) break;
+    PartMinimum& pm = part_min_[static_cast<std::size_t>(s.part)];
+    const bool for_part = parts && lb < pm.min_m;
+    if (lb >= all.distance_m && (!for_arm || lb >= arm.distance_m) && !for_part) {
+      if (lb >= arm.distance_m && !parts) break;
       continue;
     }
-    const double bound = for_arm ? std::max(all.distance_m, arm.distance_m) : all.distance_m;
+    double bound = for_arm ? std::max(all.distance_m, arm.distance_m) : all.distance_m;
+    if (for_part) bound = std::max(bound, pm.min_m);
     const bool table = s.lb_table < bound;
     const bool abdomen = s.lb_abdomen < bound;
     // the shaft: only its points on the flange's side, more than port_exclusion_m above the
@@ -217,6 +225,11 @@ void ClearanceMonitor::measure(const control::JointVector& q, const Eigen::Vecto
         best_arm_set = i;
         od_arm = od;
         p_arm = p_P;
+      }
+      if (for_part && dist < pm.min_m) {
+        pm.min_m = dist;
+        pm.body = od.body;
+        pm.t_s = t_s;
       }
     }
   }

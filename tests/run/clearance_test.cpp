@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "rcmsim/run/runner.hpp"
 #include "rcmsim/run/simulation.hpp"
@@ -31,6 +32,17 @@ TEST(Clearance, TheTaskKeepsTheWristAwayWithoutTouchingTheRcmOrThePath) {
   EXPECT_EQ(off.clearance.link, "link7");
   EXPECT_LT(off.clearance.min_m, 0.034);
   EXPECT_GT(on.clearance.min_m, 0.038);
+  // link7's own minimum rises to the flange's, which nothing but the placement moves
+  const auto part = [](const RunMetrics& m, const std::string& name) {
+    for (const auto& p : m.clearance.parts) {
+      if (p.name == name) return p.min_m;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  EXPECT_LT(part(off, "link7"), 0.034);
+  EXPECT_GT(part(on, "link7"), 0.0385);
+  EXPECT_NEAR(part(on, "flange"), part(off, "flange"), 1e-4);
+  EXPECT_EQ(on.clearance.parts.size(), 10u);  // link0..7, flange, tool
   EXPECT_EQ(on.clearance.body, "abdomen");
   // the RCM and the path as without it, to a tenth of a micrometre, and the net idle
   EXPECT_NEAR(on.rcm_error_m.max(), off.rcm_error_m.max(), 1e-7);

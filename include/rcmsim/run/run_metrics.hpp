@@ -71,6 +71,14 @@ struct RunMetrics {
     std::string link;      ///< the part: an arm link's name, "flange" or "tool"
     std::string body;      ///< "table" or "abdomen"
     double t_s{0.0};       ///< s, when
+    /// each part's own smallest distance (measured every 10th control step), base to tool
+    struct Part {
+      std::string name;
+      double min_m{0.0};  ///< m
+      std::string body;   ///< "table" or "abdomen"
+      double t_s{0.0};    ///< s
+    };
+    std::vector<Part> parts;
   } clearance;
   /// All three ratios <= 1.
   bool admissible() const {

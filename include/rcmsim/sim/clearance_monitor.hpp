@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -51,8 +52,20 @@ class ClearanceMonitor {
   /// The parts' names: the arm's body names base to tip, then "flange" and "tool".
   const std::vector<std::string>& partNames() const { return part_names_; }
   /// The clearance at joint angles q (rad, the arm's joints) with the incision at p_W_incision.
+  /// With `parts` it also brings each part's smallest distance so far (partMinima()) up to
+  /// date, with `t_s` as the time of a new minimum (a run does so every 10th step: each part's
+  /// distance to within what it moves in 10 ms).
   void measure(const control::JointVector& q, const Eigen::Vector3d& p_W_incision,
-               ClearanceMeasurement& out);
+               ClearanceMeasurement& out, bool parts = false, double t_s = 0.0);
+  /// Each part's smallest distance so far (m, +inf: never measured), what to and when.
+  struct PartMinimum {
+    double min_m{std::numeric_limits<double>::infinity()};
+    control::PatientBody body{control::PatientBody::kNone};
+    double t_s{0.0};
+  };
+  const std::vector<PartMinimum>& partMinima() const { return part_min_; }
+  /// Forgets the parts' minima (a new episode).
+  void resetPartMinima();
   /// The patient geometry measured against.
   const control::PatientGeometry& patient() const { return patient_; }
 
@@ -81,6 +94,7 @@ class ClearanceMonitor {
   std::vector<int> part_moved_by_;
   std::vector<PointSet> sets_;
   std::vector<std::pair<double, int>> order_;  // per step: (lower bound, set index)
+  std::vector<PartMinimum> part_min_;
 };
 
 }  // namespace rcmsim::sim
