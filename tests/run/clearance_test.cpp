@@ -71,6 +71,20 @@ TEST(Clearance, ALinkInsideTheTableAbortsTheRunNamingIt) {
   EXPECT_LT(m.clearance.min_m, 0.0);
 }
 
+TEST(Clearance, AWristDrivenIntoTheAbdomenMidRunAbortsTheRunNamingIt) {
+  // a wider, taller abdomen under abdomen_close's tilted port: link7 reaches its surface during
+  // the insertion
+  const RunMetrics m = runScenario("abdomen_close.yaml", {param("patient.abdomen.size", "[0.16, 0.3, 0.16]"),
+                                                          param("robot.initial_q", "auto"),
+                                                          param("control.clearance.gain", "0")});
+  EXPECT_FALSE(m.completed);
+  EXPECT_NE(m.abort_reason.find("clearance: link 'link7' is inside the abdomen"), std::string::npos)
+      << m.abort_reason;
+  EXPECT_GT(m.clearance.t_s, 15.0);  // well into the insertion, not at the start
+  EXPECT_TRUE(m.reached_insertion);
+  EXPECT_TRUE(m.admissible());  // the controlled stop within the limits
+}
+
 TEST(Clearance, WithoutAPatientNothingIsMeasured) {
   const RunMetrics m = runScenario("default.yaml", {param("duration", "1")});
   EXPECT_FALSE(m.clearance.measured);
