@@ -473,5 +473,40 @@ TEST(ScenarioOverrides, AreTypeAndRangeCheckedLikeFileValues) {
   EXPECT_EQ(errorOf({"control.lambda", "7"}), "(no error)");
 }
 
+// patient: the trocar on the abdomen (docs/patient.md)
+TEST(PatientPort, TheTrocarSitsOnTheAbdomenAtThePortWithItsNormal) {
+  const std::string yaml =
+      "patient:\n  enabled: true\n  pose: {xyz: [0.5, 0.05, 0.1], rpy: [0, 0, 0.3]}\n"
+      "  abdomen: {size: [0.15, 0.2, 0.1]}\n  port: [0.03, -0.06]\n"
+      "path:\n  points: [[0, 0, 0], [0, 0, -0.01]]\n";
+  const Scenario s = loadScenarioFromString(yaml, "p.yaml");
+  const control::PatientGeometry g = patientGeometry(s);
+  // on the surface: (x/a)^2 + (y/b)^2 + (z/c)^2 = 1 in P, and the normal is the gradient there
+  const Eigen::Vector3d p = g.X_WP.inverse() * s.trocar.position;
+  EXPECT_NEAR(p.x(), 0.03, 1e-12);
+  EXPECT_NEAR(p.y(), -0.06, 1e-12);
+  EXPECT_NEAR(p.cwiseQuotient(g.abdomen_semi_axes).squaredNorm(), 1.0, 1e-12);
+  const Eigen::Vector3d n_P = g.X_WP.linear().transpose() * s.trocar.normal;
+  const Eigen::Vector3d grad = p.cwiseQuotient(g.abdomen_semi_axes.cwiseProduct(g.abdomen_semi_axes)).normalized();
+  EXPECT_LT((n_P - grad).norm(), 1e-12);
+  // a normal the file gives is kept; the derived point written back reads back
+  const Scenario tilted = loadScenarioFromString(yaml + "trocar:\n  normal: [0, -0.6, 0.8]\n", "p.yaml");
+  EXPECT_LT((tilted.trocar.normal - Eigen::Vector3d(0, -0.6, 0.8)).norm(), 1e-12);
+  EXPECT_EQ(tilted.trocar.position, s.trocar.position);
+  // another point contradicts the port, named; a port off the footprint is refused
+  try {
+    loadScenarioFromString(yaml + "trocar:\n  position: [0.5, 0, 0.2]\n", "p.yaml");
+    ADD_FAILURE() << "accepted a trocar.position off the port";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key(), "trocar.position");
+  }
+  try {
+    loadScenarioFromString(yaml, "p.yaml", {{"patient.port", "[0.2, 0]"}});
+    ADD_FAILURE() << "accepted a port off the abdomen";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key(), "patient.port");
+  }
+}
+
 }  // namespace
 }  // namespace rcmsim::scenario
