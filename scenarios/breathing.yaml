@@ -1,7 +1,8 @@
 # breathing: default.yaml's arm, path and gains with a breathing patient. The trocar mount's
 # anchor rises and falls 5 mm along the tissue normal at 0.25 Hz (15 breaths/min), the tissue
-# and the path with it, and the controller tracks the trocar (control.incision_estimate:
-# measured). docs/disturbances.md has the sweeps around it. Every key is documented in
+# and the path with it, and the controller estimates where the abdominal wall holds the
+# incision from the tracked trocar and the wrist force (control.incision_estimate: measured).
+# docs/disturbances.md has the sweeps around it. Every key is documented in
 # docs/scenario-format.md; units are SI.
 name: breathing                   # file-name token [A-Za-z0-9_.-]+, used in output names
 mode: dynamic                    # kinematic | dynamic
@@ -19,7 +20,7 @@ control:
   nullspace: analytic            # analytic | svd, null-space projector of the alignment task
   damping: 0.05                  # m, largest DLS damping (at a singular Jacobian; 0: none)
   joint_limit_gain: 0.2          # 1/s, joint-limit avoidance gain (self-motion; 0: off)
-  incision_estimate: measured    # nominal | measured: the trocar's position read each step
+  incision_estimate: measured    # nominal | measured (trocar + wrist force) | tracker (trocar)
 sensing:
   trocar_delay: 0                # s, age of the trocar reading (whole control periods)
   trocar_noise_std: 0            # m, white noise per axis on the trocar reading
@@ -116,6 +117,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # (2026-12-18, docs/disturbances.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_trocar_max: 5.8e-5   # m, measured 3.87e-05
-  rcm_error_max: 2.8e-4          # m, measured 0.000193
-  trocar_force_max: 0.25         # N, measured 0.17
+  rcm_error_trocar_max: 7.2e-6   # m, measured 4.8e-06
+  rcm_error_max: 3.3e-5          # m, measured 2.24e-05
+  trocar_force_max: 0.19         # N, measured 0.133

@@ -200,7 +200,7 @@ class BuiltinPolicy {
     if (stack == nullptr) throw py::value_error("the simulation's controller is not a shipped method");
     stack_ = std::make_unique<control::ControlStack>(stack->arm(), stack->tool(), stack->path(),
                                                      stack->nominalIncisionPoint(), stack->config());
-    measured_ = s.sim().scenario().control.incision_estimate == scenario::IncisionEstimate::kMeasured;
+    measured_ = scenario::tracksIncision(s.sim().scenario().control.incision_estimate);
   }
   void reset(const py::object&) { stack_->reset(); }
   Vec step(const Observation& obs) {

@@ -32,6 +32,7 @@ class KinematicWorld final : public Plant {
   Eigen::Vector3d trocarCentreWorld() const override { return p_WR_; }
   Eigen::Vector3d incisionNow() const override { return p_WR_; }
   double trocarForce() const override { return kNaN; }
+  Eigen::Vector3d trocarForceWorld() const override { return Eigen::Vector3d::Zero(); }
   double trocarDisplacement() const override { return kNaN; }
   bool setBodyWrench(int /*body*/, const Eigen::Matrix<double, 6, 1>& /*f_W*/) override {
     return false;
@@ -73,6 +74,7 @@ class MujocoWorld final : public Plant {
   Eigen::Vector3d trocarCentreWorld() const override { return plant_.trocarCentreWorld(); }
   Eigen::Vector3d incisionNow() const override { return plant_.p_WIncisionNow(); }
   double trocarForce() const override { return plant_.trocarContactForce(); }
+  Eigen::Vector3d trocarForceWorld() const override { return plant_.trocarContactForceWorld(); }
   double trocarDisplacement() const override { return plant_.trocarDisplacement(); }
   bool setBodyWrench(int body, const Eigen::Matrix<double, 6, 1>& f_W) override {
     plant_.setBodyWrench(body, f_W);

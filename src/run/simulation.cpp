@@ -37,13 +37,17 @@ struct Simulation::Episode {
         rcm_drift(s.control.period),
         path_drift(s.control.period),
         estimator(s.control.period,
-                  s.control.incision_estimate == scenario::IncisionEstimate::kMeasured
+                  scenario::tracksIncision(s.control.incision_estimate)
                       ? s.sensing.trocar_filter
-                      : 2.0 * s.control.period),
+                      : 4.0 * s.control.period,
+                  s.control.incision_estimate == scenario::IncisionEstimate::kMeasured
+                      ? control::IncisionEstimator::Order::ConstantAcceleration
+                      : control::IncisionEstimator::Order::ConstantVelocity),
         trocar_reading(static_cast<int>(std::lround(s.sensing.trocar_delay / s.control.period)),
                        p_W_trocar0),
         joint_noise(static_cast<std::uint64_t>(seed), SensorNoise::kJoints),
         trocar_noise(static_cast<std::uint64_t>(seed), SensorNoise::kTrocar),
+        force_noise(static_cast<std::uint64_t>(seed), SensorNoise::kWristForce),
         late_qd(s.sensing.command_delay, control::JointVector::Zero(dof)),
         late_twist(s.sensing.command_delay, control::Twist::Zero()),
         joint_filter(s.control.period, s.sensing.joint_filter_cutoff),
@@ -54,10 +58,11 @@ struct Simulation::Episode {
   DriftSeries rcm_drift, path_drift;
   control::IncisionEstimator estimator;
   DelayLine<Eigen::Vector3d> trocar_reading;
-  SensorNoise joint_noise, trocar_noise;
+  SensorNoise joint_noise, trocar_noise, force_noise;
   DelayLine<control::JointVector> late_qd;
   DelayLine<control::Twist> late_twist;
   control::JointStateFilter joint_filter;
+  Eigen::Vector3d f_W_filtered{Eigen::Vector3d::Zero()};  // N, the wrist force, low-passed
   control::JointVector qd_applied;  // rad/s, what the plant moved by over the last period
   sim::ClearanceMeasurement clearance;  // this step's, with a patient
   int clearance_min_part{-1};       // the part of the run's smallest clearance
@@ -130,9 +135,18 @@ Simulation::Simulation(const scenario::Scenario& s, const std::string& model_dir
 
   // what the controller senses (docs/disturbances.md); the metrics are measured against the
   // true state, which differs from the controller's view only when one of these is on
-  registration_W_ = control::trocarFrameWorld(s.trocar.position, s.trocar.normal).linear() *
-                    s.disturbance.registration_error;
-  need_truth_ = s.control.incision_estimate == scenario::IncisionEstimate::kMeasured ||
+  const Eigen::Matrix3d R_WR = control::trocarFrameWorld(s.trocar.position, s.trocar.normal).linear();
+  registration_W_ = R_WR * s.disturbance.registration_error;
+  // the compliance the measured estimate assumes of the wall (m/N, world)
+  const double k_scale = s.sensing.wall_stiffness_scale;
+  wall_compliance_W_ = R_WR *
+                       Eigen::Vector3d(1.0 / (k_scale * s.trocar.stiffness),
+                                       1.0 / (k_scale * s.trocar.stiffness),
+                                       1.0 / (k_scale * s.trocar.normalStiffness()))
+                           .asDiagonal() *
+                       R_WR.transpose();
+  force_filter_gain_ = s.control.period / (s.sensing.wrist_force_filter + s.control.period);
+  need_truth_ = scenario::tracksIncision(s.control.incision_estimate) ||
                 !registration_W_.isZero(0.0) || s.disturbance.trocar_motion.active() ||
                 s.sensing.joint_noise_std > 0.0 || s.sensing.joint_filter_cutoff > 0.0;
   // the clearance to the patient and table (docs/patient.md), measured in both modes
@@ -212,7 +226,7 @@ void Simulation::begin(control::Controller& c) {
   e.m.controller = c.name();
   e.p_WR_nominal = c.nominalIncisionPoint();
   // a registration error without a tracker: the controller's incision point is off by it
-  if (scenario_.control.incision_estimate != scenario::IncisionEstimate::kMeasured &&
+  if (!scenario::tracksIncision(scenario_.control.incision_estimate) &&
       !registration_W_.isZero(0.0)) {
     c.setIncisionEstimate(e.p_WR_nominal + registration_W_, Eigen::Vector3d::Zero());
   }
@@ -237,8 +251,20 @@ void Simulation::sense() {
   if (s.sensing.joint_noise_std > 0.0) {
     for (int i = 0; i < arm_.dof; ++i) e.q_sensed[i] += e.joint_noise.draw(s.sensing.joint_noise_std);
   }
-  if (s.control.incision_estimate == scenario::IncisionEstimate::kMeasured) {
-    Eigen::Vector3d z_W = e.trocar_reading.push(plant_->trocarCentreWorld());
+  if (scenario::tracksIncision(s.control.incision_estimate)) {
+    Eigen::Vector3d p_W = plant_->trocarCentreWorld();
+    if (s.control.incision_estimate == scenario::IncisionEstimate::kMeasured) {
+      // the wall's springs hold the trocar at the incision less their stretch: the force the
+      // tool puts on the ring (the wrist sensor's reading, reversed) over the wall's stiffness
+      Eigen::Vector3d f_W = plant_->trocarForceWorld();
+      for (int i = 0; i < 3; ++i) f_W[i] += e.force_noise.draw(s.sensing.wrist_force_noise_std);
+      // low-passed: the ring's contact is a train of impulses that its mass and the wall's
+      // springs average; the reading's spikes are not the wall's stretch
+      if (e.k <= 0) e.f_W_filtered = f_W;
+      e.f_W_filtered += force_filter_gain_ * (f_W - e.f_W_filtered);
+      p_W -= wall_compliance_W_ * e.f_W_filtered;
+    }
+    Eigen::Vector3d z_W = e.trocar_reading.push(p_W);
     for (int i = 0; i < 3; ++i) z_W[i] += e.trocar_noise.draw(s.sensing.trocar_noise_std);
     e.estimator.update(z_W + registration_W_);
     e.obs.p_WR = e.estimator.position();
@@ -298,7 +324,7 @@ bool Simulation::advance(control::Controller& c) {
   if (e.stage == Stage::kStopping) return stopStep();
   if (!observe()) return false;
   e.observed = false;
-  if (scenario_.control.incision_estimate == scenario::IncisionEstimate::kMeasured) {
+  if (scenario::tracksIncision(scenario_.control.incision_estimate)) {
     c.setIncisionEstimate(e.obs.p_WR, e.obs.v_WR);
   }
   if (clearance_) {

@@ -69,11 +69,17 @@ void Scenario::validate() const {
                                          formatNumber(control.period) + " s");
     }
   }
-  if (control.incision_estimate == IncisionEstimate::kMeasured &&
-      sensing.trocar_filter < 2.0 * control.period) {
-    c.fail("sensing.trocar_filter", formatNumber(sensing.trocar_filter) +
-                                        " s must be at least 2 control periods (" +
-                                        formatNumber(2.0 * control.period) + " s)");
+  {
+    // the tracker's stability: 2 periods (second order, tracker), 4 (third order, measured)
+    const double periods = control.incision_estimate == IncisionEstimate::kMeasured ? 4.0 : 2.0;
+    if (tracksIncision(control.incision_estimate) &&
+        sensing.trocar_filter < periods * control.period) {
+      c.fail("sensing.trocar_filter",
+             formatNumber(sensing.trocar_filter) + " s must be at least " +
+                 formatNumber(periods) + " control periods (" +
+                 formatNumber(periods * control.period) + " s) with control.incision_estimate: " +
+                 toString(control.incision_estimate));
+    }
   }
   c.inRange("sensing.joint_filter_cutoff", sensing.joint_filter_cutoff, 0.0, 0.5 / control.period,
             "Hz (0: off; at most the Nyquist frequency 0.5 / control.period)");
@@ -83,16 +89,23 @@ void Scenario::validate() const {
       if (set) c.fail(key, "needs mode: dynamic (the kinematic plant has no trocar or joint dynamics)");
     };
     dynamicOnly("disturbance.trocar_motion.amplitude", disturbance.trocar_motion.active());
-    dynamicOnly("control.incision_estimate",
-                control.incision_estimate == IncisionEstimate::kMeasured);
+    dynamicOnly("control.incision_estimate", tracksIncision(control.incision_estimate));
     dynamicOnly("robot.joint_friction", robot.hasJointFriction());
   }
   if (control.incision_estimate == IncisionEstimate::kNominal) {
     const auto measuredOnly = [&](const std::string& key, bool set) {
-      if (set) c.fail(key, "is read only with control.incision_estimate: measured");
+      if (set) c.fail(key, "is read only with control.incision_estimate: measured or tracker");
     };
     measuredOnly("sensing.trocar_delay", sensing.trocar_delay != 0.0);
     measuredOnly("sensing.trocar_noise_std", sensing.trocar_noise_std != 0.0);
+  }
+  if (control.incision_estimate != IncisionEstimate::kMeasured) {
+    const auto forceOnly = [&](const std::string& key, bool set) {
+      if (set) c.fail(key, "is read only with control.incision_estimate: measured");
+    };
+    forceOnly("sensing.wrist_force_noise_std", sensing.wrist_force_noise_std != 0.0);
+    forceOnly("sensing.wall_stiffness_scale", sensing.wall_stiffness_scale != 1.0);
+    forceOnly("sensing.wrist_force_filter", sensing.wrist_force_filter != 0.05);
   }
 
   detail::checkSettings(c, "watchdog", detail::watchdogSettings(), watchdog, control.period);

@@ -354,7 +354,7 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
                 {kPositive}),
       choice<C, IncisionEstimate>("incision_estimate", RCMSIM_MEMBER(incision_estimate),
                 
-                "`nominal`: the incision point is `trocar.position` (+ `disturbance.registration_error`), fixed; `measured` (dynamic only): the trocar's centre read each step (see `sensing`), its velocity fed forward; docs/disturbances.md"),
+                "`nominal`: the incision point is `trocar.position` (+ `disturbance.registration_error`), fixed; `measured` (dynamic only): where the abdominal wall holds the incision, from the tracked trocar's centre and the wrist force read each step (the centre less the wall's stretch, force / stiffness; see `sensing`), its velocity fed forward; `tracker`: the trocar's centre alone, where the tool may have pushed it; docs/disturbances.md"),
       choice<C, control::ControlMethod>("method", RCMSIM_MEMBER(method), 
                 "the insertion law: `task_priority` (the paper), `augmented_jacobian` (Aghakhani et al. 2013), `weighted` (soft priority); the approach, phases, limits and metrics are shared. docs/controllers.md"),
       optionalNumber<C>("augmented.k_task", RCMSIM_MEMBER(augmented_k_task), &kTaskUsed, "`-beta`", "1/s",
@@ -405,6 +405,15 @@ const std::vector<Setting<SensingConfig>>& sensingSettings() {
                 {}),
       integer<C>("command_delay", RCMSIM_MEMBER(command_delay), "control periods",
                  "periods before a command reaches the servos", {intRange(0, 1000)}),
+      number<C>("wrist_force_noise_std", RCMSIM_MEMBER(wrist_force_noise_std), "N",
+                "white noise per axis on the wrist force/torque sensor's force (payload-compensated: the trocar's contact force on the tool; `measured` only)",
+                {inRange(0.0, 1.0)}),
+      number<C>("wrist_force_filter", RCMSIM_MEMBER(wrist_force_filter), "s",
+                "time constant of the first-order low-pass of the wrist force (0: none): the ring's contact comes as impulses, which the wall's stretch averages (`measured` only)",
+                {inRange(0.0, 1.0)}),
+      number<C>("wall_stiffness_scale", RCMSIM_MEMBER(wall_stiffness_scale), "1",
+                "the abdominal wall's stiffness the estimate assumes, as a multiple of the trocar mount's true `stiffness` and `normal_stiffness` (1: identified exactly; `measured` only)",
+                {inRange(0.1, 10.0)}),
   };
   return s;
 }

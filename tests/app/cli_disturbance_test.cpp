@@ -137,6 +137,70 @@ TEST(CliDisturbance, BreathingWithTheNominalIncisionTearsWhereTheMeasuredOneFoll
   EXPECT_GT(jsonNumber(n, "insertion.trocar_force_n.max"), 0.5);
 }
 
+// measured: the trocar's reading less the wall's stretch (wrist force / stiffness) is where the
+// patient holds the incision; the tool pivots there and leaves the trocar at its anchor. The
+// tracker alone follows the trocar its tool pushes, and pushes it further (docs/disturbances.md)
+TEST(CliDisturbance, TheMeasuredEstimateLeavesTheTrocarAtItsAnchorWhereTheTrackerPushesIt) {
+  ScratchDir tmp("dist_anchor");
+  const std::string opts = "--quiet --no-plots --param 'expect={}'";
+  const CommandResult m = runShipped("breathing.yaml", opts, tmp / "m", tmp);
+  const CommandResult t = runShipped(
+      "breathing.yaml", opts + " --param control.incision_estimate=tracker", tmp / "t", tmp);
+  const CommandResult k = runShipped(
+      "breathing.yaml", opts + " --param sensing.wall_stiffness_scale=0.5", tmp / "k", tmp);
+  const CommandResult s = runShipped(
+      "breathing.yaml", opts + " --param sensing.wall_stiffness_scale=2", tmp / "s", tmp);
+  ASSERT_EQ(m.status, 0) << m.err;
+  ASSERT_EQ(t.status, 0) << t.err;
+  ASSERT_EQ(k.status, 0) << k.err;
+  ASSERT_EQ(s.status, 0) << s.err;
+  const std::string jm = readFile(tmp / "m/metrics.json"), jt = readFile(tmp / "t/metrics.json"),
+                    jk = readFile(tmp / "k/metrics.json"), js = readFile(tmp / "s/metrics.json");
+  // the targets: trocar displacement <= 0.1 mm, RCM to the trocar centre <= 25 um
+  EXPECT_LE(jsonNumber(jm, "insertion.trocar_displacement_m.max"), 1e-4);
+  EXPECT_LE(jsonNumber(jm, "insertion.rcm_error_trocar_m.max"), 25e-6);
+  EXPECT_LE(jsonNumber(jm, "insertion.rcm_error_m.max"), 50e-6);  // to the anchor's incision
+  EXPECT_EQ(jsonNumber(jm, "command.limited_steps"), 0.0);
+  EXPECT_GT(jsonNumber(jt, "insertion.trocar_displacement_m.max"), 1e-4);
+  EXPECT_GT(jsonNumber(jt, "insertion.rcm_error_m.max"), 1e-4);
+  // assumed half as stiff as it is, the estimate takes out twice the stretch: the tool keeps off
+  // the ring, within the target. Assumed twice as stiff, it takes out half: the tool pushes
+  // the trocar as the tracker alone does (docs/disturbances.md: identify the wall low)
+  EXPECT_LE(jsonNumber(jk, "insertion.trocar_displacement_m.max"), 1e-4);
+  EXPECT_GT(jsonNumber(js, "insertion.trocar_displacement_m.max"), 1e-4);
+}
+
+// the wrist sensor's noise has its own seeded stream: it changes the run, the same seed repeats
+// it to the bit, and it is refused where no estimate reads it
+TEST(CliDisturbance, WristForceNoiseIsSeededAndReadOnlyByTheMeasuredEstimate) {
+  ScratchDir tmp("dist_wrist");
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --max-time 16";
+  runShipped("breathing.yaml", opts, tmp / "plain", tmp);
+  runShipped("breathing.yaml", opts + " --param sensing.wrist_force_noise_std=0.01", tmp / "a", tmp);
+  runShipped("breathing.yaml", opts + " --param sensing.wrist_force_noise_std=0.01", tmp / "b", tmp);
+  const std::string a = readFile(tmp / "a/timeseries.csv");
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, readFile(tmp / "b/timeseries.csv"));
+  EXPECT_NE(a, readFile(tmp / "plain/timeseries.csv"));
+  for (const char* key : {"sensing.wrist_force_noise_std=0.01", "sensing.wall_stiffness_scale=2",
+                          "sensing.wrist_force_filter=0.1"}) {
+    const CommandResult r = rcmsim(std::string("validate '") + RCMSIM_SCENARIO_DIR +
+                                       "/breathing.yaml' --param control.incision_estimate=tracker"
+                                       " --param " + key,
+                                   tmp);
+    EXPECT_EQ(r.status, 2) << key;
+    EXPECT_NE(r.err.find("is read only with control.incision_estimate: measured"), std::string::npos)
+        << r.err;
+  }
+  // the third-order tracker needs 4 control periods
+  const CommandResult f = rcmsim(std::string("validate '") + RCMSIM_SCENARIO_DIR +
+                                     "/breathing.yaml' --param sensing.trocar_filter=0.003",
+                                 tmp);
+  EXPECT_EQ(f.status, 2);
+  EXPECT_NE(f.err.find("sensing.trocar_filter: 0.003 s must be at least 4 control periods"),
+            std::string::npos) << f.err;
+}
+
 // the kinematic joint plant integrates q += T qd exactly, so the CSV shows which command was
 // applied: with sensing.command_delay k, q(n+1) - q(n) = T qd_cmd(n - k), and q rests at first
 TEST(CliDisturbance, ACommandDelayOfKPeriodsShiftsTheAppliedCommandByExactlyKSteps) {
@@ -222,7 +286,7 @@ TEST(CliDisturbance, DisturbancesTheKinematicPlantCannotHaveAreRefused) {
                                      "/default.yaml' --param sensing.trocar_noise_std=1e-4",
                                  tmp);
   EXPECT_EQ(c.status, 2);
-  EXPECT_NE(c.err.find("is read only with control.incision_estimate: measured"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("is read only with control.incision_estimate: measured or tracker"), std::string::npos) << c.err;
 }
 
 }  // namespace

@@ -210,7 +210,10 @@ TEST(SettingsTable, EveryChangedNumberIsWrittenWithItsValueAndReadBack) {
       Scenario changed;
       std::vector<ParamOverride> params{{s.key, v}};
       // the incision readings are read only when the controller measures the incision
-      if (s.key.rfind("sensing.trocar_", 0) == 0) params.push_back({"control.incision_estimate", "measured"});
+      if (s.key.rfind("sensing.trocar_", 0) == 0 || s.key.rfind("sensing.wr", 0) == 0 ||
+          s.key.rfind("sensing.wall_", 0) == 0) {
+        params.push_back({"control.incision_estimate", "measured"});
+      }
       try {
         changed = loadScenarioFromString(baseFor(s.key), "t.yaml", params);
       } catch (const ScenarioError&) {

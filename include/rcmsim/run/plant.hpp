@@ -39,6 +39,9 @@ class Plant {
   virtual Eigen::Vector3d incisionNow() const = 0;
   /// N, the tool's contact force on the trocar ring (NaN without a trocar body).
   virtual double trocarForce() const = 0;
+  /// N, world: the tool's contact force on the trocar ring, as a vector (zero without a trocar
+  /// body). A payload-compensated wrist force/torque sensor reads its reverse.
+  virtual Eigen::Vector3d trocarForceWorld() const = 0;
   /// m, the trocar's displacement from its (moving) anchor (NaN without a trocar body).
   virtual double trocarDisplacement() const = 0;
   /// Pushes body `body` with the wrench f_W (N, N m, world, at its centre of mass) from the

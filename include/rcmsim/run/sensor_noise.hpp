@@ -12,7 +12,7 @@ namespace rcmsim::run {
 class SensorNoise {
  public:
   /// The streams of this run's sensors.
-  enum Stream : std::uint32_t { kJoints = 1, kTrocar = 2 };
+  enum Stream : std::uint32_t { kJoints = 1, kTrocar = 2, kWristForce = 3 };
 
   SensorNoise(std::uint64_t seed, Stream stream) {
     std::seed_seq seq{static_cast<std::uint32_t>(seed & 0xffffffffu),

@@ -154,6 +154,8 @@ class Simulation {
   long long last_step_{0};
   bool need_truth_{false};
   Eigen::Vector3d registration_W_{Eigen::Vector3d::Zero()};
+  Eigen::Matrix3d wall_compliance_W_{Eigen::Matrix3d::Zero()};  // m/N, the measured estimate's
+  double force_filter_gain_{1.0};  // 1, its wrist force low-pass, per period
   std::unique_ptr<Episode> ep_;
   StepSample sample_{};
 };

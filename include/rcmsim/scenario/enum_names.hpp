@@ -32,8 +32,8 @@ RCMSIM_ENUM_NAMES(PhysicsIntegrator, 2, {"implicitfast", PhysicsIntegrator::kImp
 RCMSIM_ENUM_NAMES(PathFrame, 2, {"trocar", PathFrame::kTrocar}, {"world", PathFrame::kWorld});
 RCMSIM_ENUM_NAMES(PathType, 4, {"polyline", PathType::kPolyline}, {"helix", PathType::kHelix},
                   {"circle", PathType::kCircle}, {"csv", PathType::kCsv});
-RCMSIM_ENUM_NAMES(IncisionEstimate, 2, {"nominal", IncisionEstimate::kNominal},
-                  {"measured", IncisionEstimate::kMeasured});
+RCMSIM_ENUM_NAMES(IncisionEstimate, 3, {"nominal", IncisionEstimate::kNominal},
+                  {"measured", IncisionEstimate::kMeasured}, {"tracker", IncisionEstimate::kTracker});
 RCMSIM_ENUM_NAMES(ControlMethodKind, 3, {"task_priority", ControlMethodKind::TaskPriority},
                   {"augmented_jacobian", ControlMethodKind::AugmentedJacobian},
                   {"weighted", ControlMethodKind::Weighted});

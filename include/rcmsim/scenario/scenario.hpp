@@ -31,7 +31,12 @@ enum class PathFrame { kTrocar, kWorld };
 /// `path.type`: how the reference polyline is given or generated.
 enum class PathType { kPolyline, kHelix, kCircle, kCsv };
 /// `control.incision_estimate`: where the controller takes the incision point from.
-enum class IncisionEstimate { kNominal, kMeasured };
+/// kNominal: trocar.position, fixed; kMeasured: where the patient holds the incision, from the
+/// tracked trocar and the wrist force it takes (the wall's compliance); kTracker: the tracked
+/// trocar's centre alone, where the tool may have pushed it (the earlier estimate).
+enum class IncisionEstimate { kNominal, kMeasured, kTracker };
+/// True for an estimate read from the trocar each step (measured, tracker).
+inline bool tracksIncision(IncisionEstimate e) { return e != IncisionEstimate::kNominal; }
 /// `control.method`: the insertion law (docs/controllers.md).
 using ControlMethodKind = control::ControlMethod;
 /// `output.camera`: the video camera.
@@ -54,8 +59,9 @@ struct ControlConfig : control::ControllerConfig {
     period = 0.001;                          // s (> 0, <= 1)
     limit_mode = control::LimitMode::Enforce;  // docs/command-limits.md
   }
-  // nominal: trocar.position (+ registration error), fixed; measured: the trocar's position read
-  // each step (dynamic mode; see sensing), docs/disturbances.md
+  // nominal: trocar.position (+ registration error), fixed; measured: the trocar's position and
+  // the wrist force read each step, the incision where the wall's springs hold it; tracker: the
+  // trocar's position alone (dynamic mode; see sensing), docs/disturbances.md
   IncisionEstimate incision_estimate{IncisionEstimate::kNominal};
   // control.augmented.k_task and k_rcm (augmented_jacobian only); unset: -beta and lambda, equal
   // bandwidth. augmented.damping and the weighted gains are the base's members.
@@ -85,6 +91,12 @@ struct SensingConfig {
   double joint_filter_cutoff{0.0};      // Hz, complementary filter of the joint readings (0: off;
                                         // <= 0.5 / control.period)
   int command_delay{0};                 // control periods before a command takes effect (0..1000)
+  double wrist_force_noise_std{0.0};    // N, white noise per axis on the wrist force reading
+                                        // (`measured` only; <= 1)
+  double wrist_force_filter{0.05};      // s, time constant of the wrist force's low-pass
+                                        // (`measured` only; [0, 1])
+  double wall_stiffness_scale{1.0};     // 1, the wall stiffness the estimate assumes over the
+                                        // mount's true one (`measured` only; [0.1, 10])
 };
 /// `disturbance.trocar_motion:` sinusoidal motion of the trocar mount's anchor, in the trocar
 /// frame: a(t) = amplitude * sin(2 pi frequency t + phase) (dynamic mode).
