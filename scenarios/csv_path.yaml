@@ -30,6 +30,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # with control.limits enforce (2026-12-18, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 1.1e-5          # m, measured 7.76e-06
-  rcm_error_rms: 1.3e-6          # m, measured 9.24e-07
-  path_error_rms: 7.5e-6         # m, measured 5.05e-06
+  rcm_error_max: 1.1e-5          # m, measured 7.7e-06
+  rcm_error_rms: 1.3e-6          # m, measured 9.17e-07
+  path_error_rms: 7.5e-6         # m, measured 5.13e-06

@@ -35,6 +35,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # with control.limits enforce (2026-12-18, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 9.0e-6          # m, measured 6.02e-06
+  rcm_error_max: 8.9e-6          # m, measured 5.98e-06
   rcm_error_rms: 2.2e-6          # m, measured 1.5e-06
-  path_error_rms: 7.1e-6         # m, measured 4.76e-06
+  path_error_rms: 7.1e-6         # m, measured 5.77e-06

@@ -18,6 +18,9 @@ control:
   limits: enforce                # enforce | report: the paper's targets hold with the limits
                                  # enforced too (docs/command-limits.md); report reproduces
                                  # the paper's unlimited command
+  path_lever_max: 0              # 1, the paper's law: the lateral return-to-path gain is beta
+                                 # at every depth (the default 2 lowers it near the pivot,
+                                 # where sensor noise would be amplified; docs/disturbances.md)
 robot:
   initial_q: [0, -0.3, 0, -2.2, 0, 2.0, 0.8]   # rad, joints 1..7
 tool:

@@ -24,6 +24,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # with control.limits enforce (2026-12-18, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 1.8e-5          # m, measured 1.21e-05
+  rcm_error_max: 1.8e-5          # m, measured 1.23e-05
   rcm_error_rms: 4.5e-6          # m, measured 3.02e-06
-  path_error_rms: 6.5e-6         # m, measured 4.34e-06
+  path_error_rms: 6.5e-6         # m, measured 4.53e-06

@@ -44,7 +44,7 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # with control.limits enforce (2026-12-18, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 8.0e-6          # m, measured 5.36e-06
-  rcm_error_rms: 1.6e-6          # m, measured 1.07e-06
-  path_error_rms: 7.2e-6         # m, measured 4.82e-06
-  trocar_force_max: 0.41         # N, measured 0.279
+  rcm_error_max: 7.6e-6          # m, measured 5.1e-06
+  rcm_error_rms: 1.5e-6          # m, measured 1.06e-06
+  path_error_rms: 7.2e-6         # m, measured 5.21e-06
+  trocar_force_max: 0.41         # N, measured 0.278

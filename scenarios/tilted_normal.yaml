@@ -41,6 +41,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # with control.limits enforce (2026-12-18, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 7.3e-6          # m, measured 4.89e-06
-  rcm_error_rms: 2.1e-6          # m, measured 1.44e-06
-  path_error_rms: 7.5e-6         # m, measured 5.02e-06
+  rcm_error_max: 7.1e-6          # m, measured 4.79e-06
+  rcm_error_rms: 2.1e-6          # m, measured 1.43e-06
+  path_error_rms: 7.5e-6         # m, measured 5.78e-06

@@ -304,6 +304,16 @@ ControlStack::SecondTask ControlStack::secondTask(ControlStepResult& out) {
       if (enforce()) {
         task.insertion_twist = true;
         task.v_fixed_W = beta_path_ * state_.path_out.projection.d_W;
+        if (config_.path_lever_max > 0.0) {
+          // near the pivot a lateral tip correction needs the flange to move |ER|/|TR| times as
+          // far: every error of the tip's position (sensor noise) is amplified so. The lateral
+          // gain falls as |TR| where that lever exceeds path_lever_max; the axial part, which
+          // the tool gives by sliding, keeps its gain
+          const double s = std::min(1.0, config_.path_lever_max * out.tip_to_incision_m /
+                                             std::max(g.ER_E.norm(), 1e-9));
+          const Eigen::Vector3d axial = out.a_W * out.a_W.dot(task.v_fixed_W);
+          task.v_fixed_W = axial + s * (task.v_fixed_W - axial);
+        }
         // turned at vertices by the enforce command
         task.v_dir_W = state_.path_out.alpha * state_.path_out.projection.K_s;
       } else if (!task.report_twist) {

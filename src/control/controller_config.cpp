@@ -58,6 +58,7 @@ void ControllerConfig::validate() const {
   nonNegative("dls_max_damping", dls_max_damping, "m");
   positive("dls_sigma_threshold", dls_sigma_threshold, "m");
   nonNegative("joint_limit_gain", joint_limit_gain, "1/s");
+  nonNegative("path_lever_max", path_lever_max, "(0: off)");
   positive("clearance_distance", clearance_distance, "m");
   nonNegative("clearance_gain", clearance_gain, "1/s");
   if (path_window_segments < 1) fail("path_window_segments", path_window_segments, ">= 1");

@@ -50,7 +50,12 @@ struct Simulation::Episode {
         force_noise(static_cast<std::uint64_t>(seed), SensorNoise::kWristForce),
         late_qd(s.sensing.command_delay, control::JointVector::Zero(dof)),
         late_twist(s.sensing.command_delay, control::Twist::Zero()),
-        joint_filter(s.control.period, s.sensing.joint_filter_cutoff),
+        joint_filter(s.control.period, s.sensing.jointFilterCutoff()),
+        feedforward(s.control.period,
+                    s.control.incision_estimate == scenario::IncisionEstimate::kMeasured
+                        ? s.sensing.trocarFeedforwardFilter()
+                        : 4.0 * s.control.period,
+                    control::IncisionEstimator::Order::ConstantAcceleration),
         qd_applied(control::JointVector::Zero(dof)) {}
 
   RunMetrics m;
@@ -62,6 +67,7 @@ struct Simulation::Episode {
   DelayLine<control::JointVector> late_qd;
   DelayLine<control::Twist> late_twist;
   control::JointStateFilter joint_filter;
+  control::IncisionEstimator feedforward;  // measured, noisy: the tracker fed forward
   Eigen::Vector3d f_W_filtered{Eigen::Vector3d::Zero()};  // N, the wrist force, low-passed
   control::JointVector qd_applied;  // rad/s, what the plant moved by over the last period
   sim::ClearanceMeasurement clearance;  // this step's, with a patient
@@ -146,9 +152,11 @@ Simulation::Simulation(const scenario::Scenario& s, const std::string& model_dir
                            .asDiagonal() *
                        R_WR.transpose();
   force_filter_gain_ = s.control.period / (s.sensing.wrist_force_filter + s.control.period);
+  separate_feedforward_ = s.control.incision_estimate == scenario::IncisionEstimate::kMeasured &&
+                          s.sensing.trocarFeedforwardFilter() != s.sensing.trocar_filter;
   need_truth_ = scenario::tracksIncision(s.control.incision_estimate) ||
                 !registration_W_.isZero(0.0) || s.disturbance.trocar_motion.active() ||
-                s.sensing.joint_noise_std > 0.0 || s.sensing.joint_filter_cutoff > 0.0;
+                s.sensing.joint_noise_std > 0.0 || s.sensing.jointFilterCutoff() > 0.0;
   // the clearance to the patient and table (docs/patient.md), measured in both modes
   if (s.patient.enabled) {
     const sim::MjModelShared world_model = worldModel();
@@ -269,11 +277,17 @@ void Simulation::sense() {
     e.estimator.update(z_W + registration_W_);
     e.obs.p_WR = e.estimator.position();
     e.obs.v_WR = e.estimator.velocity();
+    if (separate_feedforward_) {
+      // a slower tracker of the same readings: its velocity carries less of their noise into
+      // the command, the pivot stays the faster one's
+      e.feedforward.update(z_W + registration_W_);
+      e.obs.v_WR = e.feedforward.velocity();
+    }
   } else {
     e.obs.p_WR = e.p_WR_nominal + registration_W_;
     e.obs.v_WR.setZero();
   }
-  if (s.sensing.joint_filter_cutoff > 0.0) {
+  if (s.sensing.jointFilterCutoff() > 0.0) {
     e.q_sensed = e.joint_filter.update(e.q_sensed, e.qd_applied);
   }
   e.obs.k = e.k;

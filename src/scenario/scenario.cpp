@@ -80,8 +80,14 @@ void Scenario::validate() const {
                  formatNumber(periods * control.period) + " s) with control.incision_estimate: " +
                  toString(control.incision_estimate));
     }
+    if (control.incision_estimate == IncisionEstimate::kMeasured &&
+        sensing.trocarFeedforwardFilter() < 4.0 * control.period) {
+      c.fail("sensing.trocar_feedforward_filter",
+             formatNumber(sensing.trocarFeedforwardFilter()) + " s must be at least 4 control periods (" +
+                 formatNumber(4.0 * control.period) + " s)");
+    }
   }
-  c.inRange("sensing.joint_filter_cutoff", sensing.joint_filter_cutoff, 0.0, 0.5 / control.period,
+  c.inRange("sensing.joint_filter_cutoff", sensing.jointFilterCutoff(), 0.0, 0.5 / control.period,
             "Hz (0: off; at most the Nyquist frequency 0.5 / control.period)");
   if (mode == Mode::kKinematic) {
     // the kinematic plant has no trocar body and no joint dynamics
@@ -106,6 +112,10 @@ void Scenario::validate() const {
     forceOnly("sensing.wrist_force_noise_std", sensing.wrist_force_noise_std != 0.0);
     forceOnly("sensing.wall_stiffness_scale", sensing.wall_stiffness_scale != 1.0);
     forceOnly("sensing.wrist_force_filter", sensing.wrist_force_filter != 0.05);
+    // the value a scenario file holds after toYaml() is the default's: not a choice
+    forceOnly("sensing.trocar_feedforward_filter",
+              sensing.trocar_feedforward_filter.has_value() &&
+                  *sensing.trocar_feedforward_filter != sensing.withoutFeedforwardFilter().trocarFeedforwardFilter());
   }
 
   detail::checkSettings(c, "watchdog", detail::watchdogSettings(), watchdog, control.period);

@@ -303,6 +303,8 @@ double normalStiffnessUsed(const TrocarConfig& t) { return t.normalStiffness(); 
 double normalDampingUsed(const TrocarConfig& t) { return t.normalDamping(); }
 
 double kTaskUsed(const ControlConfig& c) { return c.augmentedKTask(); }
+double jointFilterUsed(const SensingConfig& s) { return s.jointFilterCutoff(); }
+double feedforwardFilterUsed(const SensingConfig& s) { return s.trocarFeedforwardFilter(); }
 double kRcmUsed(const ControlConfig& c) { return c.augmentedKRcm(); }
 
 }  // namespace
@@ -341,6 +343,9 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
       number<C>("joint_limit_gain", RCMSIM_MEMBER(joint_limit_gain), "1/s",
                 
                 "joint-limit avoidance (secondary task); 0 turns it off", {kNonNegative, kEulerStable}),
+      number<C>("path_lever_max", RCMSIM_MEMBER(path_lever_max), "1",
+                "enforce: the lateral return-to-path correction `beta d` has its full gain only where the lever |ER|/|TR| (flange to incision over tip to incision) is at most this; nearer the pivot its gain falls as |TR|, so that sensor noise on the tip is not amplified into the command. 0: full gain (the paper)",
+                {kNonNegative}),
       choice<C, control::LimitMode>("limits", RCMSIM_MEMBER(limit_mode),
                 
                 "`enforce`: every joint command respects the velocity, acceleration and jerk limits from rest (the path speed is time-scaled, the approach capped, a per-joint safety net last); `report`: the paper's unlimited controller, the limits only measured. See docs/command-limits.md"),
@@ -399,10 +404,14 @@ const std::vector<Setting<SensingConfig>>& sensingSettings() {
       number<C>("joint_noise_std", RCMSIM_MEMBER(joint_noise_std), "rad",
                 "white noise on each measured joint angle", {inRange(0.0, 0.1)}),
       // its range depends on control.period: checked with the other cross-key rules
-      number<C>("joint_filter_cutoff", RCMSIM_MEMBER(joint_filter_cutoff), "Hz",
-                
-                "in [0, 0.5 / `control.period`]; 0: the controller reads the (noisy) joints as they are; else a complementary filter: the estimate is predicted with the applied command and corrected towards the reading with this bandwidth",
+      optionalNumber<C>("joint_filter_cutoff", RCMSIM_MEMBER(joint_filter_cutoff), &jointFilterUsed,
+                        "5 with `joint_noise_std` > 0, else 0", "Hz",
+                "in [0, 0.5 / `control.period`]; 0: the controller reads the (noisy) joints as they are; else a complementary filter: the estimate is predicted with the applied command and corrected towards the reading with this bandwidth. Unset, it is on at 5 Hz whenever the joints are noisy",
                 {}),
+      optionalNumber<C>("trocar_feedforward_filter", RCMSIM_MEMBER(trocar_feedforward_filter), &feedforwardFilterUsed,
+                        "`trocar_filter`, twice it with trocar or wrist noise", "s",
+                "at least 4 control periods; time constant of a second tracker of the same readings whose velocity is fed forward (`measured` only; a slower one passes less of the readings' noise into the command)",
+                {openClosed(0.0, 1.0)}),
       integer<C>("command_delay", RCMSIM_MEMBER(command_delay), "control periods",
                  "periods before a command reaches the servos", {intRange(0, 1000)}),
       number<C>("wrist_force_noise_std", RCMSIM_MEMBER(wrist_force_noise_std), "N",

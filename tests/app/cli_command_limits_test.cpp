@@ -116,12 +116,14 @@ TEST(CommandLimits, SharpCornersRunIsAdmissibleByFiniteDifferences) {
 
 // the safety net, when it acts, is counted per step in the CSV's `limited` column and in
 // command.limited_steps, and what it lets through is still admissible (1 urad of joint noise
-// makes it act on default.yaml: docs/disturbances.md)
+// makes it act on default.yaml with the paper's law: no joint filter, the full lateral path
+// gain at the pivot; docs/disturbances.md)
 TEST(CommandLimits, ASafetyNetThatActsIsCountedInTheCsvAndTheMetricsAndStaysAdmissible) {
   ScratchDir tmp("limits_net");
   const std::string out = tmp / "out";
   const CommandResult r = runShipped(
-      "default.yaml", "--quiet --no-plots --max-time 14 --param sensing.joint_noise_std=1e-6 --param 'expect={}'", out,
+      "default.yaml", "--quiet --no-plots --max-time 14 --param sensing.joint_noise_std=1e-6 --param 'expect={}'"
+      " --param sensing.joint_filter_cutoff=0 --param control.path_lever_max=0", out,
       tmp);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const Recorded rec = readCommands(out + "/timeseries.csv");

@@ -241,15 +241,21 @@ TEST(CliDisturbance, ACommandDelayOfKPeriodsShiftsTheAppliedCommandByExactlyKSte
 }
 
 // 10 urad of joint noise (an encoder's) ends the unfiltered run on the force watchdog near the
-// pivot; the joint filter keeps the path task's correction off the noise
+// pivot; the joint filter keeps the path task's correction off the noise, and it is on by
+// default whenever the joints are noisy (the same run as sensing.joint_filter_cutoff: 5)
 TEST(CliDisturbance, TheJointFilterCarriesTheRunThroughEncoderNoise) {
   ScratchDir tmp("dist_joint_filter");
   const std::string opts = "--quiet --no-plots --param 'expect={}' --param sensing.joint_noise_std=1e-5";
-  const CommandResult raw = runShipped("default.yaml", opts, tmp / "raw", tmp);
+  const CommandResult raw = runShipped(
+      "default.yaml", opts + " --param sensing.joint_filter_cutoff=0 --param control.path_lever_max=0",
+      tmp / "raw", tmp);
   EXPECT_EQ(raw.status, 3) << raw.err;
-  const CommandResult filtered =
-      runShipped("default.yaml", opts + " --param sensing.joint_filter_cutoff=5", tmp / "f", tmp);
+  const CommandResult filtered = runShipped("default.yaml", opts, tmp / "f", tmp);
   EXPECT_EQ(filtered.status, 0) << filtered.err;
+  const CommandResult explicit_5 =
+      runShipped("default.yaml", opts + " --param sensing.joint_filter_cutoff=5", tmp / "e", tmp);
+  EXPECT_EQ(explicit_5.status, 0) << explicit_5.err;
+  EXPECT_EQ(readFile(tmp / "f/timeseries.csv"), readFile(tmp / "e/timeseries.csv"));
   const std::string m = readFile(tmp / "f/metrics.json");
   EXPECT_EQ(jsonNumber(m, "insertion.path_progress"), 1.0);
   EXPECT_EQ(jsonNumber(m, "command.limited_steps"), 0.0);

@@ -34,9 +34,13 @@ TEST(ScenarioIntegrators, ImplicitFastMatchesMuJoCoImplicitOnEveryShippedDynamic
     const double d_path_rms = relative(ma.path_error_m.rms(), mb.path_error_m.rms());
     std::printf("%s: relative differences rcm max %.2e, rcm rms %.2e, path rms %.2e\n",
                 entry.path().filename().c_str(), d_rcm_max, d_rcm_rms, d_path_rms);
-    EXPECT_LT(d_rcm_max, 1e-3);
-    EXPECT_LT(d_rcm_rms, 1e-3);
-    EXPECT_LT(d_path_rms, 1e-3);
+    // the measured incision estimate reads the contact force, which the two integrators give
+    // to within their own differences, and feeds it back: allow 1 % there
+    const double tol =
+        fast.control.incision_estimate == scenario::IncisionEstimate::kMeasured ? 1e-2 : 1e-3;
+    EXPECT_LT(d_rcm_max, tol);
+    EXPECT_LT(d_rcm_rms, tol);
+    EXPECT_LT(d_path_rms, tol);
     EXPECT_NEAR(ma.insertion_duration_s, mb.insertion_duration_s, 2.0 * fast.control.period);
     // the two are different integrators, not one run twice
     EXPECT_NE(ma.rcm_error_m.max(), mb.rcm_error_m.max());

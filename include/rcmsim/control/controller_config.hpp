@@ -80,6 +80,10 @@ struct ControllerConfig {
   double limit_margin{0.5};          ///< 1, fraction of the acceleration and jerk limits the
                                      ///< speed scaling plans with (the rest absorbs the
                                      ///< feedback's own changes); the safety net uses all
+  double path_lever_max{2.0};        ///< 1, Enforce: the lateral part of the return-to-path
+                                     ///< correction beta d acts at full gain only where the
+                                     ///< lever |ER|/|TR| it acts through is at most this; nearer
+                                     ///< the pivot its gain falls as |TR| (0: full gain always)
   double speed_ramp_time_constants{5.0};  ///< 1, Enforce: the path speed goes from rest to
                                           ///< v_tissue in no less than this many 1/lambda
   ControlMethod method{ControlMethod::TaskPriority};  ///< the insertion law (docs/controllers.md)

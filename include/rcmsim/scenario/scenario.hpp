@@ -88,8 +88,12 @@ struct SensingConfig {
   double trocar_filter{0.025};          // s, time constant of the estimate's tracking filter
                                         // ((0, 1], >= 2 control periods)
   double joint_noise_std{0.0};          // rad, white noise on each measured joint (<= 0.1)
-  double joint_filter_cutoff{0.0};      // Hz, complementary filter of the joint readings (0: off;
-                                        // <= 0.5 / control.period)
+  // Hz, complementary filter of the joint readings (0: off; <= 0.5 / control.period); unset:
+  // chosen from the noise, kAutoJointFilterCutoff with joint noise, off without
+  std::optional<double> joint_filter_cutoff;
+  // s, time constant of the tracker whose velocity is fed forward (>= 4 control periods, <= 1);
+  // unset: trocar_filter without reading noise, twice it with trocar or wrist noise
+  std::optional<double> trocar_feedforward_filter;
   int command_delay{0};                 // control periods before a command takes effect (0..1000)
   double wrist_force_noise_std{0.0};    // N, white noise per axis on the wrist force reading
                                         // (`measured` only; <= 1)
@@ -97,6 +101,24 @@ struct SensingConfig {
                                         // (`measured` only; [0, 1])
   double wall_stiffness_scale{1.0};     // 1, the wall stiffness the estimate assumes over the
                                         // mount's true one (`measured` only; [0.1, 10])
+  static constexpr double kAutoJointFilterCutoff = 5.0;  // Hz, with joint noise
+  /// Hz: joint_filter_cutoff, or its default for the noise (0 without joint noise).
+  double jointFilterCutoff() const {
+    return joint_filter_cutoff.value_or(joint_noise_std > 0.0 ? kAutoJointFilterCutoff : 0.0);
+  }
+  /// True when a reading the incision estimate takes is noisy (trocar or wrist).
+  bool incisionReadingNoisy() const { return trocar_noise_std > 0.0 || wrist_force_noise_std > 0.0; }
+  /// A copy with trocar_feedforward_filter unset (its default).
+  SensingConfig withoutFeedforwardFilter() const {
+    SensingConfig c = *this;
+    c.trocar_feedforward_filter.reset();
+    return c;
+  }
+  /// s: trocar_feedforward_filter, or its default for the noise.
+  double trocarFeedforwardFilter() const {
+    return trocar_feedforward_filter.value_or(incisionReadingNoisy() ? 2.0 * trocar_filter
+                                                                     : trocar_filter);
+  }
 };
 /// `disturbance.trocar_motion:` sinusoidal motion of the trocar mount's anchor, in the trocar
 /// frame: a(t) = amplitude * sin(2 pi frequency t + phase) (dynamic mode).
