@@ -87,6 +87,8 @@ struct Simulation::Episode {
   long long k{-1};
   double t{0.0};
   long long settle_steps{0};
+  long long stall_ref_k{0};     // the approach's stall watchdog: the window's first step
+  double stall_ref_d{kNaN};     // m, and its tip-to-incision distance
   long long stop_steps{0};
   // a push from outside (a viewer's mouse): the wrench the plant applies from the next step
   Eigen::Matrix<double, 6, 1> push_W{Eigen::Matrix<double, 6, 1>::Zero()};
@@ -466,12 +468,33 @@ void Simulation::accumulate() {
   if (!e.in_insertion) m.approach_final_tip_to_incision_m = tr.tip_to_incision_m;  // so far
 }
 
+bool Simulation::approachStalled() {
+  // disjoint windows of approach_stall_time: a window whose last distance is not 1 % below its
+  // first (and still beyond the approach tolerance) is a stall
+  Episode& e = *ep_;
+  const double window = scenario_.watchdog.approach_stall_time;
+  if (!(window > 0.0)) return false;
+  const double d = e.res.tip_to_incision_m;
+  if (!std::isfinite(e.stall_ref_d)) {
+    e.stall_ref_k = e.k;
+    e.stall_ref_d = d;
+    return false;
+  }
+  if (static_cast<double>(e.k - e.stall_ref_k) * scenario_.control.period < window - 1e-12) {
+    return false;
+  }
+  const bool stalled = d > 0.99 * e.stall_ref_d && d > scenario_.control.approach_tolerance;
+  e.stall_ref_k = e.k;
+  e.stall_ref_d = d;
+  return stalled;
+}
+
 void Simulation::checkEnd() {
   // the watchdog, on the state at t
   Episode& e = *ep_;
   const scenario::Scenario& s = scenario_;
   const Truth& tr = sample_.truth;
-  char why[256];
+  char why[384];
   const char* trip = nullptr;
   if (tr.clearance != nullptr && tr.clearance->distance_m < 0.0) {
     // a link inside the patient or the table
@@ -482,6 +505,15 @@ void Simulation::checkEnd() {
                   part < static_cast<int>(names.size()) - 2 ? "link" : "part",
                   part >= 0 ? names[static_cast<std::size_t>(part)].c_str() : "?",
                   control::toString(tr.clearance->body), -tr.clearance->distance_m, e.t);
+    trip = why;
+  } else if (!e.in_insertion && approachStalled()) {
+    std::snprintf(why, sizeof why,
+                  "watchdog: the approach stalled: the tip is %.3g m from the controller's incision point and "
+                  "came no nearer in watchdog.approach_stall_time %.3g s (trocar force %.3g N) "
+                  "at t = %.3f s: the tip is blocked, or the incision is not where the "
+                  "controller has it",
+                  e.res.tip_to_incision_m, s.watchdog.approach_stall_time,
+                  plant_->hasTrocar() ? tr.trocar_force_n : 0.0, e.t);
     trip = why;
   } else if (e.in_insertion && !(tr.rcm_error_m <= s.watchdog.rcm_error_limit)) {
     std::snprintf(why, sizeof why,

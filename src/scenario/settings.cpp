@@ -515,6 +515,9 @@ const std::vector<Setting<WatchdogConfig>>& watchdogSettings() {
                 "the run aborts when the RCM error exceeds this during the insertion", {kPositive}),
       number<C>("trocar_force_limit", RCMSIM_MEMBER(trocar_force_limit), "N",
                 "the run aborts when the trocar force exceeds this (dynamic)", {kPositive}),
+      number<C>("approach_stall_time", RCMSIM_MEMBER(approach_stall_time), "s",
+                "the run aborts when the approach brings the tip no nearer the incision point (by 1 % of its distance) within this long: the tip is blocked (on the trocar's ring, beside a port the registration misplaced). 0: off",
+                {inRange(0.0, 1e6)}),
   };
   return s;
 }

@@ -201,6 +201,35 @@ TEST(CliDisturbance, WristForceNoiseIsSeededAndReadOnlyByTheMeasuredEstimate) {
             std::string::npos) << f.err;
 }
 
+// a registration error of 5 mm sends the tip to a point beside the real port, where it rests
+// on the trocar's ring: the approach cannot end. The stall watchdog ends the run with its
+// reason (exit 3) within two of its windows of the stall, not at the duration with null
+// statistics; with the watchdog off the run reaches its duration, never inserted
+TEST(CliDisturbance, AnApproachThatCannotInsertEndsOnTheStallWatchdog) {
+  ScratchDir tmp("dist_stall");
+  const std::string opts =
+      "--quiet --no-plots --param 'expect={}' --param 'disturbance.registration_error=[0.005, 0, 0]'";
+  const CommandResult r = runShipped("default.yaml", opts, tmp / "s", tmp);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("watchdog: the approach stalled"), std::string::npos) << r.err;
+  const std::string m = readFile(tmp / "s/metrics.json");
+  EXPECT_NE(m.find("\"abort_reason\": \"watchdog: the approach stalled"), std::string::npos) << m;
+  EXPECT_LE(jsonNumber(m, "sim_time_s"), 25.0);  // the duration is 40 s
+  const CommandResult off = runShipped(
+      "default.yaml", opts + " --param watchdog.approach_stall_time=0 --max-time 30", tmp / "o", tmp);
+  EXPECT_NE(off.status, 3) << off.err;
+  const std::string mo = readFile(tmp / "o/metrics.json");
+  EXPECT_NE(mo.find("\"completed\": false"), std::string::npos) << mo;
+  EXPECT_EQ(mo.find("approach stalled"), std::string::npos);
+  // an approach that is merely slow is no stall: a quarter of the default approach gain still
+  // reaches the insertion on the undisturbed scenario
+  const CommandResult slow = runShipped(
+      "default.yaml", "--quiet --no-plots --param 'expect={}' --max-time 60 --param control.approach_gain=0.25",
+      tmp / "slow", tmp);
+  EXPECT_NE(slow.status, 3) << slow.err;
+  EXPECT_GT(jsonNumber(readFile(tmp / "slow/metrics.json"), "approach.duration_s"), 0.0);
+}
+
 // the kinematic joint plant integrates q += T qd exactly, so the CSV shows which command was
 // applied: with sensing.command_delay k, q(n+1) - q(n) = T qd_cmd(n - k), and q rests at first
 TEST(CliDisturbance, ACommandDelayOfKPeriodsShiftsTheAppliedCommandByExactlyKSteps) {

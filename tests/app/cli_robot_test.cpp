@@ -60,11 +60,12 @@ TEST(CliRobot, AwkwardButLegalUrdfsLoadAndRun) {
       {"awkward_order.urdf", "  tip_link: tool0\n", ""},
       {"awkward_extras.urdf", "  tip_link: flange\n", ""},
       {"awkward_inertia.urdf", "", "has no mass in the URDF"},
-      // its zero wrist lines up joints 1 and 5 (no lateral offsets): the start is given, on a
-      // lifted base, with the trocar 45 mm under the tip there
+      // its zero wrist lines up joints 2, 3, 4 and 6 (no lateral offsets): initial_q: auto
+      // finds a start away from that singularity by itself, on a lifted base (at the other
+      // cases' trocar every pose with the tool along the normal is singular or out of reach)
       {"awkward_meshes.urdf",
        "  base_pose: {xyz: [0, 0, 0.3], rpy: [0, 0, 0]}\n"
-       "  initial_q: [0, 0.3, 1.0, 1.8415926535897931, 1.5707963267948966, 0]\n",
+       "  initial_q: auto\n",
        "missing.stl' of link 'link2' was not found; a capsule along the link stands in"},
       {"branching_gripper.urdf", "  tip_link: hand\n", "is off the chain"},
   };

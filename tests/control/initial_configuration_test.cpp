@@ -77,6 +77,12 @@ INSTANTIATE_TEST_SUITE_P(
                       // joints 3 and 7 continuous
                       Case{"awkward_inertia", RCMSIM_TEST_DIR "/description/urdf/awkward_inertia.urdf",
                            {0.3, 0.05, 0.25}, {0.2, 0.1, 1}},
+                      // its zero wrist lines up joints 2, 3, 4 and 6 (no lateral offsets): the
+                      // mid-range start is singular, and the search from it ends on a solution
+                      // that keeps them lined up (sigma_min 0); the seeded starts without the
+                      // pull find one that is not (the CLI test's trocar, base at the origin)
+                      Case{"aligned_wrist", RCMSIM_TEST_DIR "/description/urdf/awkward_meshes.urdf",
+                           {0.31477, 0.0, -0.0893}, {0, 0, 1}},
                       // where the search ends joint 3 at -7.47 rad, unwrapped (before the fix)
                       Case{"awkward_inertia_wraps", RCMSIM_TEST_DIR "/description/urdf/awkward_inertia.urdf",
                            {0.1, -0.3, 0.2}, {0, 0, 1}}),
@@ -84,3 +90,4 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace rcmsim::control
+

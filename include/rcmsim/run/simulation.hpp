@@ -138,6 +138,7 @@ class Simulation {
   void measureClearance();
   void accumulate();
   void checkEnd();
+  bool approachStalled();  // the approach's stall watchdog, once per step of the approach
   void finish();
 
   scenario::Scenario scenario_;
