@@ -87,8 +87,8 @@ struct Simulation::Episode {
   long long k{-1};
   double t{0.0};
   long long settle_steps{0};
-  long long stall_ref_k{0};     // the approach's stall watchdog: the window's first step
-  double stall_ref_d{kNaN};     // m, and its tip-to-incision distance
+  long long stall_ref_k{0};     // the approach's stall watchdog: the step of its nearest
+  double stall_ref_d{kNaN};     // m, tip-to-incision distance (1 % steps nearer)
   long long stop_steps{0};
   // a push from outside (a viewer's mouse): the wrench the plant applies from the next step
   Eigen::Matrix<double, 6, 1> push_W{Eigen::Matrix<double, 6, 1>::Zero()};
@@ -469,24 +469,19 @@ void Simulation::accumulate() {
 }
 
 bool Simulation::approachStalled() {
-  // disjoint windows of approach_stall_time: a window whose last distance is not 1 % below its
-  // first (and still beyond the approach tolerance) is a stall
+  // the nearest the tip has come so far: a stall is approach_stall_time without coming 1 %
+  // nearer than that (while still beyond the approach tolerance)
   Episode& e = *ep_;
   const double window = scenario_.watchdog.approach_stall_time;
   if (!(window > 0.0)) return false;
   const double d = e.res.tip_to_incision_m;
-  if (!std::isfinite(e.stall_ref_d)) {
+  if (!std::isfinite(e.stall_ref_d) || d < 0.99 * e.stall_ref_d) {
     e.stall_ref_k = e.k;
     e.stall_ref_d = d;
     return false;
   }
-  if (static_cast<double>(e.k - e.stall_ref_k) * scenario_.control.period < window - 1e-12) {
-    return false;
-  }
-  const bool stalled = d > 0.99 * e.stall_ref_d && d > scenario_.control.approach_tolerance;
-  e.stall_ref_k = e.k;
-  e.stall_ref_d = d;
-  return stalled;
+  return static_cast<double>(e.k - e.stall_ref_k) * scenario_.control.period >= window - 1e-12 &&
+         d > scenario_.control.approach_tolerance;
 }
 
 void Simulation::checkEnd() {

@@ -516,7 +516,7 @@ const std::vector<Setting<WatchdogConfig>>& watchdogSettings() {
       number<C>("trocar_force_limit", RCMSIM_MEMBER(trocar_force_limit), "N",
                 "the run aborts when the trocar force exceeds this (dynamic)", {kPositive}),
       number<C>("approach_stall_time", RCMSIM_MEMBER(approach_stall_time), "s",
-                "the run aborts when the approach brings the tip no nearer the incision point (by 1 % of its distance) within this long: the tip is blocked (on the trocar's ring, beside a port the registration misplaced). 0: off",
+                "the run aborts when the approach brings the tip no nearer the incision point (by 1 % of the nearest it has come) within this long: the tip is blocked (on the trocar's ring, beside a port the registration misplaced). 0: off",
                 {inRange(0.0, 1e6)}),
   };
   return s;

@@ -203,8 +203,8 @@ TEST(CliDisturbance, WristForceNoiseIsSeededAndReadOnlyByTheMeasuredEstimate) {
 
 // a registration error of 5 mm sends the tip to a point beside the real port, where it rests
 // on the trocar's ring: the approach cannot end. The stall watchdog ends the run with its
-// reason (exit 3) within two of its windows of the stall, not at the duration with null
-// statistics; with the watchdog off the run reaches its duration, never inserted
+// reason (exit 3) one window (10 s) after the tip last came nearer, not at the duration with
+// null statistics; with the watchdog off the run reaches its duration, never inserted
 TEST(CliDisturbance, AnApproachThatCannotInsertEndsOnTheStallWatchdog) {
   ScratchDir tmp("dist_stall");
   const std::string opts =
@@ -214,7 +214,7 @@ TEST(CliDisturbance, AnApproachThatCannotInsertEndsOnTheStallWatchdog) {
   EXPECT_NE(r.err.find("watchdog: the approach stalled"), std::string::npos) << r.err;
   const std::string m = readFile(tmp / "s/metrics.json");
   EXPECT_NE(m.find("\"abort_reason\": \"watchdog: the approach stalled"), std::string::npos) << m;
-  EXPECT_LE(jsonNumber(m, "sim_time_s"), 25.0);  // the duration is 40 s
+  EXPECT_LE(jsonNumber(m, "sim_time_s"), 30.0);  // the duration is 40 s
   const CommandResult off = runShipped(
       "default.yaml", opts + " --param watchdog.approach_stall_time=0 --max-time 30", tmp / "o", tmp);
   EXPECT_NE(off.status, 3) << off.err;

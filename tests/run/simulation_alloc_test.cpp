@@ -60,7 +60,8 @@ INSTANTIATE_TEST_SUITE_P(
               {"sensing.joint_filter_cutoff", "50"}, {"sensing.command_delay", "2"},
               {"sensing.trocar_delay", "0.003"}},
              false},
-        Case{"outside", "default.yaml", {}, true}),
+        // a constant command never ends the approach: the stall watchdog is off here
+        Case{"outside", "default.yaml", {{"watchdog.approach_stall_time", "0"}}, true}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

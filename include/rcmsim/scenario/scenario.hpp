@@ -212,9 +212,9 @@ struct TrocarConfig {
 struct WatchdogConfig {
   double rcm_error_limit{2.0e-3};  // m, abort when the RCM error exceeds this (> 0)
   double trocar_force_limit{5.0};  // N, abort when the trocar force exceeds this (> 0)
-  // s, abort when the approach brings the tip no nearer the incision (by 1 % of its distance)
-  // within this long (0: off; <= the duration)
-  double approach_stall_time{3.0};
+  // s, abort when the approach brings the tip no nearer the incision (by 1 % of its nearest so
+  // far) within this long (0: off)
+  double approach_stall_time{10.0};
 };
 
 /// `output.free_camera:` the camera used when output.camera is free.
