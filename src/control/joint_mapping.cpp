@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rcmsim::control {
 
@@ -25,6 +26,41 @@ void midRangePull(const ArmModel& model, const JointVector& q, double gain, Vec&
   }
 }
 
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// A = L L^T for a symmetric 6 x 6 A, L lower triangular, in plain loops (Eigen's LDLT solves
+// against the identity through its general triangular solver: a quarter of a control step);
+// false, L unusable, when a pivot is not > 0 (A not positive definite)
+bool cholesky6(const Matrix6& A, Matrix6& L) {
+  L.setZero();
+  for (int j = 0; j < 6; ++j) {
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    L(j, j) = std::sqrt(d);
+    const double inv_d = 1.0 / L(j, j);
+    for (int i = j + 1; i < 6; ++i) {
+      double s = A(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s * inv_d;
+    }
+  }
+  return true;
+}
+
+// the inverse of a lower-triangular L with a positive diagonal (lower triangular)
+void lowerInverse6(const Matrix6& L, Matrix6& Li) {
+  Li.setZero();
+  for (int j = 0; j < 6; ++j) {
+    Li(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < 6; ++i) {
+      double s = 0.0;
+      for (int k = j; k < i; ++k) s -= L(i, k) * Li(k, j);
+      Li(i, j) = s / L(i, i);
+    }
+  }
+}
+
 // the Ldlt method at a joint count N fixed at compile time (the per-step path: N = 6 or 7, so
 // that Eigen unrolls the small products as it did for the 7-joint arm alone)
 template <int N>
@@ -40,14 +76,14 @@ JointMappingResult factorLdlt(const ArmModel& model, const ArmJacobian& J_E, con
   VectorN qd0;
   midRangePull(model, q, settings.joint_limit_gain, qd0);
   const double thr2 = settings.sigma_threshold * settings.sigma_threshold;
-  // J J^T once; the inverse of its LDLT gives J# and a lower bound on sigma_min^2
+  // J J^T = L L^T once: (J J^T)^-1 = L^-T L^-1, whose trace |L^-1|_F^2 bounds sigma_min^2 from
+  // below, and J# = J^T (J J^T)^-1 = (L^-1 J)^T L^-1
   const Matrix6d JJt = J * J.transpose();
-  Eigen::LDLT<Matrix6d> ldlt(JJt);
-  Matrix6d inv = Matrix6d::Zero();
+  Matrix6d L, Li;
   double bound = 0.0;
-  if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all()) {
-    inv = ldlt.solve(Matrix6d::Identity());
-    const double tr_inv = inv.trace();
+  if (cholesky6(JJt, L)) {
+    lowerInverse6(L, Li);
+    const double tr_inv = Li.squaredNorm();
     if (tr_inv > 0.0 && std::isfinite(tr_inv)) bound = 1.0 / tr_inv;
   }
   double mu2 = 0.0;
@@ -57,11 +93,18 @@ JointMappingResult factorLdlt(const ArmModel& model, const ArmJacobian& J_E, con
     const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(JJt, Eigen::EigenvaluesOnly);
     res.sigma_min = std::sqrt(std::max(eig.eigenvalues()[0], 0.0));
     mu2 = dampingFor(res.sigma_min, settings);
-    ldlt.compute(JJt + mu2 * Matrix6d::Identity());
-    inv = ldlt.solve(Matrix6d::Identity());
+    // damped: J J^T + mu^2 I is positive definite for mu > 0; mu = 0 here only for a J whose
+    // bound was lost to rounding, and then the undamped factor holds
+    if (!cholesky6(JJt + mu2 * Matrix6d::Identity(), L)) {
+      J_pinv.setConstant(N, 6, std::numeric_limits<double>::quiet_NaN());
+      qd_null.setConstant(N, std::numeric_limits<double>::quiet_NaN());
+      return res;
+    }
+    lowerInverse6(L, Li);
   }
   res.damping = std::sqrt(mu2);
-  const InverseN Jp = J.transpose() * inv;
+  const JacobianN B = Li * J;  // fixed-size dense products: unrolled
+  const InverseN Jp = B.transpose() * Li;
   // (I - J# J) qd0
   const Twist Jqd0 = J * qd0;
   VectorN null = qd0;
