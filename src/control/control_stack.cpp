@@ -304,7 +304,7 @@ ControlStack::SecondTask ControlStack::secondTask(ControlStepResult& out) {
       if (enforce()) {
         task.insertion_twist = true;
         task.v_fixed_W = beta_path_ * state_.path_out.projection.d_W;
-        if (config_.path_lever_max > 0.0) {
+        if (config_.path_lever_max > 0.0 && config_.method == ControlMethod::TaskPriority) {
           // near the pivot a lateral tip correction needs the flange to move |ER|/|TR| times as
           // far: every error of the tip's position (sensor noise) is amplified so. The lateral
           // gain falls as |TR| where that lever exceeds path_lever_max; the axial part, which

@@ -344,7 +344,7 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
                 
                 "joint-limit avoidance (secondary task); 0 turns it off", {kNonNegative, kEulerStable}),
       number<C>("path_lever_max", RCMSIM_MEMBER(path_lever_max), "1",
-                "enforce: the lateral return-to-path correction `beta d` has its full gain only where the lever |ER|/|TR| (flange to incision over tip to incision) is at most this; nearer the pivot its gain falls as |TR|, so that sensor noise on the tip is not amplified into the command. 0: full gain (the paper)",
+                "enforce, `task_priority` (the other methods weigh the path their own way): the lateral return-to-path correction `beta d` has its full gain only where the lever |ER|/|TR| (flange to incision over tip to incision) is at most this; nearer the pivot its gain falls as |TR|, so that sensor noise on the tip is not amplified into the command. 0: full gain (the paper)",
                 {kNonNegative}),
       choice<C, control::LimitMode>("limits", RCMSIM_MEMBER(limit_mode),
                 

@@ -80,7 +80,7 @@ struct ControllerConfig {
   double limit_margin{0.5};          ///< 1, fraction of the acceleration and jerk limits the
                                      ///< speed scaling plans with (the rest absorbs the
                                      ///< feedback's own changes); the safety net uses all
-  double path_lever_max{2.0};        ///< 1, Enforce: the lateral part of the return-to-path
+  double path_lever_max{2.0};        ///< 1, Enforce, task_priority: the lateral part of the return-to-path
                                      ///< correction beta d acts at full gain only where the
                                      ///< lever |ER|/|TR| it acts through is at most this; nearer
                                      ///< the pivot its gain falls as |TR| (0: full gain always)
