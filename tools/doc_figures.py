@@ -95,6 +95,7 @@ OTHERS = {
                                               m["command"]["max_acceleration_ratio"],
                                               m["command"]["max_jerk_ratio"]),
     "net_steps": lambda m: "%d" % m["command"]["limited_steps"],
+    "jerk_ratio": lambda m: "%.2f" % m["command"]["max_jerk_ratio"],
     "admissible": lambda m: "yes" if m["command"]["admissible"] else "no",
     "end": end_text,
     "clearance_part": lambda m: ("%s (%s)" % (m["clearance"]["link"], m["clearance"]["body"])
