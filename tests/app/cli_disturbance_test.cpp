@@ -230,6 +230,38 @@ TEST(CliDisturbance, AnApproachThatCannotInsertEndsOnTheStallWatchdog) {
   EXPECT_GT(jsonNumber(readFile(tmp / "slow/metrics.json"), "approach.duration_s"), 0.0);
 }
 
+// near the pivot the lateral path correction acts through the lever |ER|/|TR|: 10 urad of
+// unfiltered joint noise ends the paper's law (path_lever_max 0) on the watchdog; the default
+// lever of 2 lowers that gain there, and the run follows the whole path with the net idle
+TEST(CliDisturbance, TheLateralGainFallingNearThePivotKeepsEncoderNoiseOffTheNet) {
+  ScratchDir tmp("dist_lever");
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --param sensing.joint_noise_std=1e-5"
+                           " --param sensing.joint_filter_cutoff=0";
+  const CommandResult lever = runShipped("default.yaml", opts, tmp / "l", tmp);
+  EXPECT_EQ(lever.status, 0) << lever.err;
+  const std::string m = readFile(tmp / "l/metrics.json");
+  EXPECT_EQ(jsonNumber(m, "insertion.path_progress"), 1.0);
+  EXPECT_EQ(jsonNumber(m, "command.limited_steps"), 0.0);
+  const CommandResult paper =
+      runShipped("default.yaml", opts + " --param control.path_lever_max=0", tmp / "p", tmp);
+  EXPECT_EQ(paper.status, 3) << paper.err;
+}
+
+// with a noisy trocar reading the velocity fed forward comes from a tracker twice as slow
+// (the default, the same run as setting it): the noise's velocity no longer drives the tool
+// into the trocar, which stays within 0.1 mm of its anchor; fed from the pivot's own tracker
+// it is pushed past that
+TEST(CliDisturbance, TheSlowerFeedForwardTrackerKeepsReadingNoiseFromPushingTheTrocar) {
+  ScratchDir tmp("dist_feedforward");
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --param sensing.trocar_noise_std=2e-5";
+  ASSERT_EQ(runShipped("breathing.yaml", opts, tmp / "d", tmp).status, 0);
+  ASSERT_EQ(runShipped("breathing.yaml", opts + " --param sensing.trocar_feedforward_filter=0.05", tmp / "e", tmp).status, 0);
+  ASSERT_EQ(runShipped("breathing.yaml", opts + " --param sensing.trocar_feedforward_filter=0.025", tmp / "f", tmp).status, 0);
+  EXPECT_EQ(readFile(tmp / "d/timeseries.csv"), readFile(tmp / "e/timeseries.csv"));
+  EXPECT_LE(jsonNumber(readFile(tmp / "d/metrics.json"), "insertion.trocar_displacement_m.max"), 1e-4);
+  EXPECT_GT(jsonNumber(readFile(tmp / "f/metrics.json"), "insertion.trocar_displacement_m.max"), 1e-4);
+}
+
 // the kinematic joint plant integrates q += T qd exactly, so the CSV shows which command was
 // applied: with sensing.command_delay k, q(n+1) - q(n) = T qd_cmd(n - k), and q rests at first
 TEST(CliDisturbance, ACommandDelayOfKPeriodsShiftsTheAppliedCommandByExactlyKSteps) {
