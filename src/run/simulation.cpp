@@ -10,6 +10,7 @@
 #include "rcmsim/control/incision_estimator.hpp"
 #include "rcmsim/control/joint_state_filter.hpp"
 #include "rcmsim/control/kinematics.hpp"
+#include "rcmsim/control/periodic_incision_estimator.hpp"
 #include "rcmsim/control/rcm_metrics.hpp"
 #include "rcmsim/control/trocar_frame.hpp"
 #include "rcmsim/run/delay_line.hpp"
@@ -56,6 +57,9 @@ struct Simulation::Episode {
                         ? s.sensing.trocarFeedforwardFilter()
                         : 4.0 * s.control.period,
                     control::IncisionEstimator::Order::ConstantAcceleration),
+        breath(s.control.period,
+               scenario::usesBreathModel(s) ? s.sensing.breathing_filter : 4.0 * s.control.period,
+               scenario::usesBreathModel(s) ? scenario::ventilatorRate(s) : 1.0),
         qd_applied(control::JointVector::Zero(dof)) {}
 
   RunMetrics m;
@@ -68,6 +72,7 @@ struct Simulation::Episode {
   DelayLine<control::Twist> late_twist;
   control::JointStateFilter joint_filter;
   control::IncisionEstimator feedforward;  // measured, noisy: the tracker fed forward
+  control::PeriodicIncisionEstimator breath;  // measured, noisy, a ventilator rate: the estimate
   Eigen::Vector3d f_W_filtered{Eigen::Vector3d::Zero()};  // N, the wrist force, low-passed
   control::JointVector qd_applied;  // rad/s, what the plant moved by over the last period
   sim::ClearanceMeasurement clearance;  // this step's, with a patient
@@ -154,7 +159,8 @@ Simulation::Simulation(const scenario::Scenario& s, const std::string& model_dir
                            .asDiagonal() *
                        R_WR.transpose();
   force_filter_gain_ = s.control.period / (s.sensing.wrist_force_filter + s.control.period);
-  separate_feedforward_ = s.control.incision_estimate == scenario::IncisionEstimate::kMeasured &&
+  breath_model_ = scenario::usesBreathModel(s);
+  separate_feedforward_ = !breath_model_ && s.control.incision_estimate == scenario::IncisionEstimate::kMeasured &&
                           s.sensing.trocarFeedforwardFilter() != s.sensing.trocar_filter;
   need_truth_ = scenario::tracksIncision(s.control.incision_estimate) ||
                 !registration_W_.isZero(0.0) || s.disturbance.trocar_motion.active() ||
@@ -276,9 +282,17 @@ void Simulation::sense() {
     }
     Eigen::Vector3d z_W = e.trocar_reading.push(p_W);
     for (int i = 0; i < 3; ++i) z_W[i] += e.trocar_noise.draw(s.sensing.trocar_noise_std);
-    e.estimator.update(z_W + registration_W_);
-    e.obs.p_WR = e.estimator.position();
-    e.obs.v_WR = e.estimator.velocity();
+    if (breath_model_) {
+      // a noisy reading of a breathing patient: the estimate with the breath model averages
+      // the noise over breathing_filter without lagging the breath (docs/disturbances.md)
+      e.breath.update(z_W + registration_W_);
+      e.obs.p_WR = e.breath.position();
+      e.obs.v_WR = e.breath.velocity();
+    } else {
+      e.estimator.update(z_W + registration_W_);
+      e.obs.p_WR = e.estimator.position();
+      e.obs.v_WR = e.estimator.velocity();
+    }
     if (separate_feedforward_) {
       // a slower tracker of the same readings: its velocity carries less of their noise into
       // the command, the pivot stays the faster one's

@@ -87,6 +87,29 @@ void Scenario::validate() const {
                  formatNumber(4.0 * control.period) + " s)");
     }
   }
+  if (usesBreathModel(*this)) {
+    // the polynomial trackers' keys do nothing with the breath model: say so, not ignore them
+    const auto trackerOnly = [&](const std::string& key, bool set) {
+      if (set) {
+        c.fail(key, "is not used with the breath model (control.incision_estimate: measured, a "
+                    "noisy reading and sensing.ventilator_rate > 0): set sensing.breathing_filter, "
+                    "or sensing.ventilator_rate: 0 for the polynomial trackers");
+      }
+    };
+    trackerOnly("sensing.trocar_filter", sensing.trocar_filter != SensingConfig{}.trocar_filter);
+    trackerOnly("sensing.trocar_feedforward_filter",
+                sensing.trocar_feedforward_filter.has_value() &&
+                    *sensing.trocar_feedforward_filter !=
+                        sensing.withoutFeedforwardFilter().trocarFeedforwardFilter());
+    // the breath model's observer: at least 4 periods, and a breath it can sample
+    if (sensing.breathing_filter < 4.0 * control.period) {
+      c.fail("sensing.breathing_filter", formatNumber(sensing.breathing_filter) +
+                                             " s must be at least 4 control periods (" +
+                                             formatNumber(4.0 * control.period) + " s)");
+    }
+    c.inRange("sensing.ventilator_rate", ventilatorRate(*this), 0.0, 0.25 / control.period,
+              "Hz (0: no breath model; below a quarter of the control rate 1 / control.period)");
+  }
   c.inRange("sensing.joint_filter_cutoff", sensing.jointFilterCutoff(), 0.0, 0.5 / control.period,
             "Hz (0: off; at most the Nyquist frequency 0.5 / control.period)");
   if (mode == Mode::kKinematic) {
@@ -112,6 +135,7 @@ void Scenario::validate() const {
     forceOnly("sensing.wrist_force_noise_std", sensing.wrist_force_noise_std != 0.0);
     forceOnly("sensing.wall_stiffness_scale", sensing.wall_stiffness_scale != 1.0);
     forceOnly("sensing.wrist_force_filter", sensing.wrist_force_filter != 0.05);
+    forceOnly("sensing.breathing_filter", sensing.breathing_filter != SensingConfig{}.breathing_filter);
     // the value a scenario file holds after toYaml() is the default's: not a choice
     forceOnly("sensing.trocar_feedforward_filter",
               sensing.trocar_feedforward_filter.has_value() &&
@@ -162,6 +186,15 @@ control::ToolModel Scenario::toolModel() const {
   t.radius = tool.radius;
   t.axis_F = Eigen::Vector3d::UnitZ();
   return t;
+}
+
+double ventilatorRate(const Scenario& s) {
+  return s.sensing.ventilator_rate.value_or(s.disturbance.trocar_motion.frequency);
+}
+
+bool usesBreathModel(const Scenario& s) {
+  return s.control.incision_estimate == IncisionEstimate::kMeasured &&
+         s.sensing.incisionReadingNoisy() && ventilatorRate(s) > 0.0;
 }
 
 control::PatientGeometry patientGeometry(const Scenario& s) {

@@ -305,6 +305,7 @@ double normalDampingUsed(const TrocarConfig& t) { return t.normalDamping(); }
 double kTaskUsed(const ControlConfig& c) { return c.augmentedKTask(); }
 double jointFilterUsed(const SensingConfig& s) { return s.jointFilterCutoff(); }
 double feedforwardFilterUsed(const SensingConfig& s) { return s.trocarFeedforwardFilter(); }
+
 double kRcmUsed(const ControlConfig& c) { return c.augmentedKRcm(); }
 
 }  // namespace
@@ -423,6 +424,13 @@ const std::vector<Setting<SensingConfig>>& sensingSettings() {
       number<C>("wall_stiffness_scale", RCMSIM_MEMBER(wall_stiffness_scale), "1",
                 "the abdominal wall's stiffness the estimate assumes, as a multiple of the trocar mount's true `stiffness` and `normal_stiffness` (1: identified exactly; `measured` only)",
                 {inRange(0.1, 10.0)}),
+      optionalNumber<C>("ventilator_rate", RCMSIM_MEMBER(ventilator_rate), nullptr,
+                        "`disturbance.trocar_motion.frequency`", "Hz",
+                "the breathing rate the incision estimate's breath model assumes: a ventilated patient breathes at the rate the ventilator is set to, which the robot reads from it (0: no breath model). Used with `measured` when a reading is noisy (`trocar_noise_std` or `wrist_force_noise_std` > 0); below a quarter of the control rate",
+                {inRange(0.0, 5.0)}),
+      number<C>("breathing_filter", RCMSIM_MEMBER(breathing_filter), "s",
+                "at least 4 control periods; time constant of the estimate with the breath model (`measured` with a noisy reading): it follows breathing at `ventilator_rate` and a drift at constant velocity without lag, and averages the readings' noise over about this long",
+                {openClosed(0.0, 5.0)}),
   };
   return s;
 }

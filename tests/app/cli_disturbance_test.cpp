@@ -251,9 +251,42 @@ TEST(CliDisturbance, TheLateralGainFallingNearThePivotKeepsEncoderNoiseOffTheNet
 // (the default, the same run as setting it): the noise's velocity no longer drives the tool
 // into the trocar, which stays within 0.1 mm of its anchor; fed from the pivot's own tracker
 // it is pushed past that
-TEST(CliDisturbance, TheSlowerFeedForwardTrackerKeepsReadingNoiseFromPushingTheTrocar) {
+// 20 um of trocar-reading noise on breathing.yaml (5 mm at 0.25 Hz): the breath model, on by
+// default with a noisy reading, averages the noise over 0.6 s without lagging the breath, where
+// the polynomial trackers (ventilator_rate: 0) pass it to the pivot; a ventilator rate read 2 %
+// off costs little (the doubled oscillator), and the trackers' keys are refused beside it
+TEST(CliDisturbance, TheBreathModelKeepsTrackerNoiseOffThePivot) {
+  ScratchDir tmp("dist_breath_model");
+  const std::string opts = "--quiet --no-plots --param 'expect={}'";
+  const std::string noisy = opts + " --param sensing.trocar_noise_std=2e-5";
+  ASSERT_EQ(runShipped("breathing.yaml", opts, tmp / "clean", tmp).status, 0);
+  ASSERT_EQ(runShipped("breathing.yaml", noisy, tmp / "breath", tmp).status, 0);
+  ASSERT_EQ(runShipped("breathing.yaml", noisy + " --param sensing.ventilator_rate=0", tmp / "poly", tmp).status, 0);
+  ASSERT_EQ(runShipped("breathing.yaml", noisy + " --param sensing.ventilator_rate=0.255", tmp / "off", tmp).status, 0);
+  const std::string clean = readFile(tmp / "clean/metrics.json"), breath = readFile(tmp / "breath/metrics.json"),
+                    poly = readFile(tmp / "poly/metrics.json"), off = readFile(tmp / "off/metrics.json");
+  const char* rcm = "insertion.rcm_error_trocar_m.max";
+  EXPECT_LE(jsonNumber(breath, rcm), 2.0 * jsonNumber(clean, rcm));
+  EXPECT_LE(jsonNumber(breath, rcm), 0.5 * jsonNumber(poly, rcm));
+  EXPECT_LE(jsonNumber(off, rcm), 1.25 * jsonNumber(breath, rcm));
+  EXPECT_LE(jsonNumber(breath, "insertion.trocar_displacement_m.max"),
+            jsonNumber(poly, "insertion.trocar_displacement_m.max"));
+  for (const std::string* m : {&breath, &off}) {
+    EXPECT_EQ(jsonNumber(*m, "command.limited_steps"), 0.0);
+    EXPECT_LE(jsonNumber(*m, "command.max_jerk_ratio"), 0.9);
+  }
+  const CommandResult refused =
+      runShipped("breathing.yaml", noisy + " --param sensing.trocar_feedforward_filter=0.1", tmp / "r", tmp);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("sensing.trocar_feedforward_filter: is not used with the breath model"),
+            std::string::npos)
+      << refused.err;
+}
+
+TEST(CliDisturbance, WithoutTheBreathModelTheSlowerFeedForwardTrackerKeepsNoiseFromPushingTheTrocar) {
   ScratchDir tmp("dist_feedforward");
-  const std::string opts = "--quiet --no-plots --param 'expect={}' --param sensing.trocar_noise_std=2e-5";
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --param sensing.trocar_noise_std=2e-5 "
+                           "--param sensing.ventilator_rate=0";
   ASSERT_EQ(runShipped("breathing.yaml", opts, tmp / "d", tmp).status, 0);
   ASSERT_EQ(runShipped("breathing.yaml", opts + " --param sensing.trocar_feedforward_filter=0.05", tmp / "e", tmp).status, 0);
   ASSERT_EQ(runShipped("breathing.yaml", opts + " --param sensing.trocar_feedforward_filter=0.025", tmp / "f", tmp).status, 0);

@@ -211,7 +211,7 @@ TEST(SettingsTable, EveryChangedNumberIsWrittenWithItsValueAndReadBack) {
       std::vector<ParamOverride> params{{s.key, v}};
       // the incision readings are read only when the controller measures the incision
       if (s.key.rfind("sensing.trocar_", 0) == 0 || s.key.rfind("sensing.wr", 0) == 0 ||
-          s.key.rfind("sensing.wall_", 0) == 0) {
+          s.key.rfind("sensing.wall_", 0) == 0 || s.key.rfind("sensing.breathing_", 0) == 0) {
         params.push_back({"control.incision_estimate", "measured"});
       }
       try {

@@ -158,6 +158,7 @@ class Simulation {
   Eigen::Matrix3d wall_compliance_W_{Eigen::Matrix3d::Zero()};  // m/N, the measured estimate's
   double force_filter_gain_{1.0};  // 1, its wrist force low-pass, per period
   bool separate_feedforward_{false};  // its velocity from a second, slower tracker
+  bool breath_model_{false};          // its estimate from the breath model (noisy, ventilated)
   std::unique_ptr<Episode> ep_;
   StepSample sample_{};
 };

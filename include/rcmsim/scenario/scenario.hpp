@@ -101,6 +101,11 @@ struct SensingConfig {
                                         // (`measured` only; [0, 1])
   double wall_stiffness_scale{1.0};     // 1, the wall stiffness the estimate assumes over the
                                         // mount's true one (`measured` only; [0.1, 10])
+  // Hz, the breathing rate the estimate's breath model assumes (a ventilated patient: read from
+  // the ventilator; 0: no breath model); unset: disturbance.trocar_motion.frequency
+  std::optional<double> ventilator_rate;
+  double breathing_filter{0.6};         // s, time constant of the estimate with the breath model
+                                        // (`measured` with noisy readings; >= 4 periods, <= 5)
   static constexpr double kAutoJointFilterCutoff = 5.0;  // Hz, with joint noise
   /// Hz: joint_filter_cutoff, or its default for the noise (0 without joint noise).
   double jointFilterCutoff() const {
@@ -325,6 +330,15 @@ struct Scenario {
   /// The tool as the control core sees it (axis along the flange z-axis).
   control::ToolModel toolModel() const;
 };
+
+/// Hz: the breathing rate the incision estimate assumes: sensing.ventilator_rate, else the
+/// breathing frequency of disturbance.trocar_motion (0: no breath model).
+double ventilatorRate(const Scenario& s);
+/// True when the incision estimate uses the breath model (control::PeriodicIncisionEstimator):
+/// `measured`, a noisy reading (trocar or wrist) and a ventilator rate > 0. Without noise the
+/// short polynomial tracker follows everything; with noise the breath model can average longer
+/// without lagging the breath (docs/disturbances.md).
+bool usesBreathModel(const Scenario& s);
 
 /// The patient's geometry in the world: patient.pose after robot.base_pose (whether or not
 /// patient.enabled).
