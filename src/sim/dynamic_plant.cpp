@@ -53,6 +53,7 @@ DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrato
                      " integrator=\"implicit\"> (it sets another integrator)");
   }
   data_ = makeData(model_.get());
+  full_m_.assign(static_cast<std::size_t>(model_->nv) * static_cast<std::size_t>(model_->nv), 0.0);
   // the anchor's rest pose and the trocar springs, for a moving mount (setTrocarMotion)
   const mjModel* m = model_.get();
   const int tb = layout_.tissue_body;
@@ -159,6 +160,20 @@ std::array<double, 5> DynamicPlant::trocarJoints() const {
   return {d->qpos[layout_.trocar_qpos[0]], d->qpos[layout_.trocar_qpos[1]],
           d->qpos[layout_.trocar_qpos[2]], d->qpos[layout_.trocar_tilt_qpos[0]],
           d->qpos[layout_.trocar_tilt_qpos[1]]};
+}
+
+void DynamicPlant::servoLag(control::JointMatrix& S) const {
+  const mjModel* m = model_.get();
+  const int nv = m->nv;
+  mj_fullM(m, full_m_.data(), data_->qM);
+  S.resize(layout_.dof, layout_.dof);
+  for (int i = 0; i < layout_.dof; ++i) {
+    const double kv = m->actuator_gainprm[mjNGAIN * layout_.arm_act[i]];
+    const int vi = layout_.arm_dof[i];
+    for (int j = 0; j < layout_.dof; ++j) {
+      S(i, j) = full_m_[static_cast<std::size_t>(vi) * nv + layout_.arm_dof[j]] / kv;
+    }
+  }
 }
 
 control::JointVector DynamicPlant::q() const {

@@ -174,6 +174,55 @@ TEST_F(DynamicPlantTest, AServoFollowsAStepAsTheCoupledFirstOrderLagOfItsBandwid
   }
 }
 
+// servoLag() is what the servos lag by: commanded qd_d + S qdd_d, the arm follows a ramp of
+// joint velocities qd_d = a t to within what the period's discretisation leaves; commanded
+// qd_d it lags by S a, and a lead with the diagonal of S only (an uncoupled model) leaves more
+TEST_F(DynamicPlantTest, TheServoLagMatrixLetsTheServosFollowARampWithoutLag) {
+  const MjModelShared m = loadShared(WorldConfig{});
+  const int n = kTestArmDof;
+  JointVector a(n);
+  a << 0.3, -0.2, 0.25, 0.4, -0.3, 0.35, 0.5;  // rad/s^2
+  control::JointMatrix S;
+  {
+    DynamicPlant probe(m, 0.001);
+    probe.reset();
+    probe.servoLag(S);
+  }
+  ASSERT_EQ(S.rows(), n);
+  // S = Kv^-1 M: positive diagonal, and Kv S symmetric (M is)
+  JointVector kv(n);
+  {
+    DynamicPlant probe(m, 0.001);
+    for (int i = 0; i < n; ++i) kv[i] = m->actuator_gainprm[mjNGAIN * probe.layout().arm_act[i]];
+  }
+  const control::JointMatrix KS = kv.asDiagonal() * S;
+  EXPECT_LT((KS - KS.transpose()).norm(), 1e-12 * KS.norm());
+  for (int i = 0; i < n; ++i) EXPECT_GT(S(i, i), 0.0);
+  const auto follow = [&](int mode) {  // 0: no lead, 1: S, 2: diag(S)
+    DynamicPlant p(m, 0.001);
+    p.reset();
+    control::JointMatrix lead = S;
+    if (mode == 2) lead = control::JointMatrix(S.diagonal().asDiagonal());
+    double worst = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      control::JointMatrix Sk;
+      p.servoLag(Sk);  // at the current state, as the controller would read it
+      if (mode == 2) Sk = control::JointMatrix(Sk.diagonal().asDiagonal());
+      // the command held over (k, k+1]: the velocity the ramp has at its end, led by S a
+      JointVector u = a * ((k + 1) * 0.001);
+      if (mode != 0) u += Sk * a;
+      EXPECT_EQ(p.step(u), StepStatus::kOk);
+      if (k >= 150) worst = std::max(worst, (p.qd() - a * ((k + 1) * 0.001)).norm());
+    }
+    return worst;
+  };
+  const double none = follow(0), full = follow(1), diag = follow(2);
+  std::printf("  ramp following error: no lead %.3g, lead S %.3g, lead diag(S) %.3g rad/s\n", none,
+              full, diag);
+  EXPECT_LT(full, 0.15 * none);
+  EXPECT_LT(full, 0.5 * diag);
+}
+
 TEST_F(DynamicPlantTest, CommandIsClampedToTheVelocityLimit) {
   DynamicPlant p(loadShared(WorldConfig{}), 0.001);
   JointVector cmd = JointVector::Zero(kTestArmDof);

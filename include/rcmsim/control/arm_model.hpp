@@ -16,6 +16,8 @@ constexpr int kMaxArmDof = 7;
 
 /// One entry per arm joint (size ArmModel::dof), rad, rad/s, ... Inline storage, no heap.
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxArmDof, 1>;
+/// A joint-space matrix of at most kMaxArmDof x kMaxArmDof (no heap allocation).
+using JointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxArmDof, kMaxArmDof>;
 /// 6 x dof Jacobian, inline storage.
 using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxArmDof>;
 /// dof x 6 (a pseudo-inverse of an ArmJacobian), inline storage.

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rcmsim/control/arm_model.hpp"
 #include "rcmsim/sim/implicit_fast_step.hpp"
@@ -79,6 +80,10 @@ class DynamicPlant {
   /// trocar_tilt_x, trocar_tilt_y (rad).
   std::array<double, 5> trocarJoints() const;
 
+  /// The servos' lag at the state of the last physics step: S = Kv^-1 M (s), M the arm's
+  /// joint-space inertia (armature included; kg m^2), Kv the velocity servos' gains (N m s/rad):
+  /// the servos follow qd_d(t) when commanded qd_d + S qdd_d. Allocates nothing.
+  void servoLag(control::JointMatrix& S) const;
   /// Returns the arm joint angles (rad).
   control::JointVector q() const;
   /// Returns the arm joint velocities (rad/s).
@@ -149,6 +154,7 @@ class DynamicPlant {
   MjDataPtr data_;
   mutable bool poses_stale_{false};
   WorldLayout layout_;
+  mutable std::vector<mjtNum> full_m_;  // nv x nv, servoLag()'s dense inertia
   double control_period_{0.0};
   int substeps_{1};
   Integrator integrator_{Integrator::kImplicitFast};
