@@ -15,7 +15,8 @@ ControlStack::ControlStack(const ArmModel& arm, const ToolModel& tool, Path path
                            const Eigen::Vector3d& p_WR, const ControllerConfig& config,
                            std::unique_ptr<InsertionLaw> law)
     : arm_(arm), tool_(tool), path_(std::move(path)), p_WR_nominal_(p_WR), config_(config),
-      law_(std::move(law)), follower_(path_), limiter_(config.limits, config.period), corner_(path_),
+      law_(std::move(law)), follower_(path_), limiter_(config.limits, config.period),
+      lead_limiter_(leadLimits(config), config.period), corner_(path_),
       clearance_task_(config.limits, config.period) {
   arm_.validate();
   tool_.validate();
@@ -50,6 +51,7 @@ void ControlStack::reset() {
   state_ = initial_;
   follower_.reset();
   limiter_.reset();
+  lead_limiter_.reset();
   scaling_.reset();
   handover_scale_.reset();
   corner_.reset();
@@ -63,6 +65,46 @@ void ControlStack::setIncisionEstimate(const Eigen::Vector3d& p_WR, const Eigen:
   state_.p_WR = p_WR;
   state_.v_WR = v_WR;
   state_.offset_W = state_.p_WR - p_WR_nominal_;
+}
+
+double ControlStack::leadScale(const JointVector& plan, const JointVector& lead,
+                               const JointVector& v_prev, const JointVector& a_prev,
+                               const CommandLimits& limits, double dt, double fraction,
+                               double alpha_prev) {
+  // per joint, acceleration and jerk are affine in alpha: f(alpha) = f0 + alpha s, |f| <= B,
+  // an interval of alpha; the lead is the largest alpha <= 1 in all of them
+  double lo = 0.0, hi = 1.0;
+  const auto bound = [&lo, &hi](double f0, double s, double b) {
+    if (s == 0.0) return;
+    const double x = (-b - f0) / s, y = (b - f0) / s;
+    lo = std::max(lo, std::min(x, y));
+    hi = std::min(hi, std::max(x, y));
+  };
+  for (int i = 0; i < plan.size(); ++i) {
+    const double acc0 = (plan[i] - v_prev[i]) / dt;
+    bound(acc0, lead[i] / dt, fraction * limits.acceleration[i]);
+    bound((acc0 - a_prev[i]) / dt, lead[i] / (dt * dt), fraction * limits.jerk[i]);
+  }
+  // no alpha keeps every joint inside: alpha_prev (the smoothest; the net acts), or -1 to say so
+  if (!(lo <= hi)) return alpha_prev < 0.0 ? -1.0 : std::min(alpha_prev, 1.0);
+  return hi;
+}
+
+CommandLimits ControlStack::leadLimits(const ControllerConfig& c) {
+  // the plan keeps within limit_margin of the acceleration and jerk limits; the lead takes
+  // 0.8 of what that leaves, and a twentieth of the velocity limits
+  CommandLimits l = c.limits;
+  const double share = 0.8 * (1.0 - c.limit_margin);
+  l.velocity *= 0.05;
+  l.acceleration *= share > 0.0 ? share : 1e-9;
+  l.jerk *= share > 0.0 ? share : 1e-9;
+  return l;
+}
+
+void ControlStack::setServoLag(const JointMatrix& S) {
+  if (S.rows() != arm_.dof || S.cols() != arm_.dof || !S.allFinite()) return;
+  servo_lag_ = S;
+  has_servo_lag_ = true;
 }
 
 double ControlStack::pathDistance(const Eigen::Vector3d& p_W) const {
@@ -191,8 +233,11 @@ void ControlStack::commandScaled(const JointVector& f_task, const JointVector& g
   double sigma = scaling_.update(target, rb, dt);
   // the feedback's own change of f and g: keep the step inside the limits if a sigma can
   double lo = 0.0, hi = 1.0;
-  scaleInterval(f, g, limiter_.lastCommand(), limiter_.lastAcceleration(), config_.limits, dt,
-                0.9, lo, hi);
+  // with the servo lead, the plan's own last step: the lead rides on the plan
+  const bool lead = config_.servo_lead && has_servo_lag_ && state_.has_plan_prev;
+  scaleInterval(f, g, lead ? state_.plan_prev : limiter_.lastCommand(),
+                lead ? state_.plan_acc : limiter_.lastAcceleration(), config_.limits, dt, 0.9, lo,
+                hi);
   lo = std::max(lo, 0.0);
   hi = std::min(hi, 1.0);
   if (lo <= hi) {
@@ -206,6 +251,34 @@ void ControlStack::commandScaled(const JointVector& f_task, const JointVector& g
   out.qd_cmd = f + sigma * g;
   out.velocity_scale = uniformVelocityScale(arm_, out.qd_cmd);
   out.qd_cmd *= out.velocity_scale;
+  if (config_.servo_lead && has_servo_lag_) {
+    // the servos lag the plan by S qdd: command it early by as much
+    if (state_.has_plan_prev) {
+      // the plan's acceleration by its last step, low-passed over kServoLeadFilterPeriods
+      // periods: a backward difference carries the feedback's step-to-step changes
+      const JointVector raw = servo_lag_ * ((out.qd_cmd - state_.plan_prev) / dt);
+      lead_ += (1.0 / (kServoLeadFilterPeriods + 1.0)) * (raw - lead_);
+    } else {
+      lead_.setZero(arm_.dof);
+    }
+    lead_limiter_.limit(lead_, lead_);
+    // the lead never takes the command past 0.9 of the limits where the plan alone stays
+    // inside them: it is scaled as a whole (its direction is the coupled inertia's)
+    // within 0.9 of the limits where it can be, else within them (the plan alone near them)
+    const double alpha_in = leadScale(out.qd_cmd, lead_, limiter_.lastCommand(),
+                                      limiter_.lastAcceleration(), config_.limits, dt, 0.9, -1.0);
+    state_.lead_scale = alpha_in >= 0.0
+                            ? alpha_in
+                            : leadScale(out.qd_cmd, lead_, limiter_.lastCommand(),
+                                        limiter_.lastAcceleration(), config_.limits, dt, 1.0,
+                                        state_.lead_scale);
+    lead_ *= state_.lead_scale;
+    state_.plan_acc = state_.has_plan_prev ? JointVector((out.qd_cmd - state_.plan_prev) / dt)
+                                           : JointVector(JointVector::Zero(arm_.dof));
+    state_.plan_prev = out.qd_cmd;
+    state_.has_plan_prev = true;
+    out.qd_cmd += lead_;
+  }
   out.limited = limiter_.limit(out.qd_cmd, out.qd_cmd);
   if (out.limited) limitedTwist(out);
 }

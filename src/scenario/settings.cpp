@@ -344,6 +344,8 @@ const std::vector<Setting<ControlConfig>>& controlSettings() {
       number<C>("joint_limit_gain", RCMSIM_MEMBER(joint_limit_gain), "1/s",
                 
                 "joint-limit avoidance (secondary task); 0 turns it off", {kNonNegative, kEulerStable}),
+      boolean<C>("servo_lead", RCMSIM_MEMBER(servo_lead),
+                 "enforce, dynamic: the command leads the servos' lag, S qdd of the plan, S = Kv^-1 M from the robot's model (joint-space inertia and servo gains)"),
       number<C>("path_lever_max", RCMSIM_MEMBER(path_lever_max), "1",
                 "enforce, `task_priority` (the other methods weigh the path their own way): the lateral return-to-path correction `beta d` has its full gain only where the lever |ER|/|TR| (flange to incision over tip to incision) is at most this; nearer the pivot its gain falls as |TR|, so that sensor noise on the tip is not amplified into the command. 0: full gain (the paper)",
                 {kNonNegative}),

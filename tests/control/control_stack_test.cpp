@@ -492,3 +492,39 @@ TEST_F(ControlStackTest, ConstructorValidates) {
 
 }  // namespace
 }  // namespace rcmsim::control
+
+namespace rcmsim::control {
+namespace {
+
+// the servo lead's guard: the largest share of the lead that keeps every joint's acceleration
+// and jerk within the fraction of the limits, from the last command
+TEST(ServoLeadScale, TheLargestShareWithinTheJerkAndAccelerationBounds) {
+  const double dt = 0.001;
+  CommandLimits limits;
+  limits.velocity = JointVector::Constant(2, 2.0);
+  limits.acceleration = JointVector::Constant(2, 10.0);
+  limits.jerk = JointVector::Constant(2, 5000.0);
+  const JointVector zero = JointVector::Zero(2);
+  // from rest, a plan at rest: the lead alone; its jerk l / dt^2 must stay within 0.9 J
+  JointVector lead(2);
+  lead << 1e-2, -2e-3;  // rad/s: 10000 rad/s^3 of jerk on joint 1 alone
+  const double alpha = ControlStack::leadScale(zero, lead, zero, zero, limits, dt, 0.9, -1.0);
+  EXPECT_NEAR(alpha, 0.9 * 5000.0 * dt * dt / 1e-2, 1e-12);
+  // a small lead passes whole
+  EXPECT_EQ(ControlStack::leadScale(zero, 1e-4 * lead, zero, zero, limits, dt, 0.9, -1.0), 1.0);
+  // the acceleration binds when the last step's acceleration already holds most of it
+  JointVector a_prev(2);
+  a_prev << 8.5, 0.0;
+  JointVector plan(2);
+  plan << 8.5 * dt, 0.0;  // continues at 8.5 rad/s^2, no jerk
+  const double room = (0.9 * 10.0 - 8.5) * dt;  // rad/s of lead the acceleration leaves
+  const double a2 = ControlStack::leadScale(plan, lead, zero, a_prev, limits, dt, 0.9, -1.0);
+  EXPECT_NEAR(a2, room / 1e-2, 1e-12);
+  // a plan already past the bound: no share keeps it inside; the last share, or -1
+  plan << 9.5 * dt, 0.0;
+  EXPECT_EQ(ControlStack::leadScale(plan, lead, zero, a_prev, limits, dt, 0.9, -1.0), -1.0);
+  EXPECT_EQ(ControlStack::leadScale(plan, lead, zero, a_prev, limits, dt, 0.9, 0.3), 0.3);
+}
+
+}  // namespace
+}  // namespace rcmsim::control

@@ -81,6 +81,17 @@ class ControlStack final : public Controller {
   /// without lag; that feed-forward is never time-scaled for the path. A non-finite estimate is
   /// ignored (the last one stays). reset() returns to the nominal point at rest.
   void setIncisionEstimate(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& v_WR) override;
+  void setServoLag(const JointMatrix& S) override;
+  /// The servo lead's low-pass, in control periods (its time constant).
+  static constexpr double kServoLeadFilterPeriods = 2.0;
+  /// The largest alpha in [0, 1] for which plan + alpha lead keeps each joint's acceleration and
+  /// jerk, from the last command v_prev and its acceleration a_prev, within `fraction` of the
+  /// limits. When no alpha does: alpha_prev (at most 1), or -1 for a negative alpha_prev.
+  static double leadScale(const JointVector& plan, const JointVector& lead, const JointVector& v_prev,
+                          const JointVector& a_prev, const CommandLimits& limits, double dt,
+                          double fraction, double alpha_prev);
+  /// The limits the servo lead keeps within (what the plan's limit_margin leaves).
+  static CommandLimits leadLimits(const ControllerConfig& c);
   /// The clearance measured before the next step: the clearance task (ClearanceTask, below the
   /// RCM and path tasks, in their redundancy; enforce mode) acts on it while the part is nearer
   /// than config.clearance_distance. reset() forgets it.
@@ -119,6 +130,10 @@ class ControlStack final : public Controller {
     JointVector handover;        ///< rad/s, what the switch left out of the last command
     PathFollowerOutput path_out{};  ///< the follower's last step
     InsertionLawOutput law_out{};   ///< the law's last step
+    JointVector plan_prev;          ///< rad/s, the last command before the servo lead
+    JointVector plan_acc;           ///< rad/s^2, its finite-difference acceleration
+    bool has_plan_prev{false};
+    double lead_scale{1.0};         ///< 1, the lead's share kept last step (leadScale)
   };
   /// The stack's state (tests compare a reset stack with a fresh one).
   const State& state() const { return state_; }
@@ -175,6 +190,7 @@ class ControlStack final : public Controller {
   State state_{};
   PathFollower follower_;
   RateLimiter limiter_;
+  RateLimiter lead_limiter_;  // the servo lead, within the limits' share the plan leaves
   SpeedScaling scaling_{};
   SpeedScaling handover_scale_{};  // fades the last approach command's secondary part out
   CornerPlan corner_;
@@ -188,6 +204,9 @@ class ControlStack final : public Controller {
   AlignmentTaskData align_{};
   DampedInverse inverse_{};
   JointByTip M_W_;  // world tip velocity -> joint velocity through the insertion task, N and J#
+  JointMatrix servo_lag_;      // s, S = Kv^-1 M from setServoLag()
+  bool has_servo_lag_{false};
+  JointVector lead_;           // rad/s, S qdd of the plan this step
 };
 
 }  // namespace rcmsim::control

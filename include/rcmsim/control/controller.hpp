@@ -87,6 +87,10 @@ class Controller {
   /// The arm's clearance to the patient and table as measured before this step (scenarios with
   /// a patient; docs/patient.md). A controller without a clearance task ignores it.
   virtual void setClearance(const ClearanceReading& reading) { (void)reading; }
+  /// The servos' lag as the robot's model gives it before this step (dynamic plant): S = Kv^-1 M,
+  /// with M the arm's joint-space inertia and Kv the servos' gains, so that a velocity servo
+  /// follows qd_d(t) when commanded qd_d + S qdd_d. A controller without a lead ignores it.
+  virtual void setServoLag(const JointMatrix& S) { (void)S; }
   /// The incision point the controller targets now (m, world).
   virtual const Eigen::Vector3d& incisionPoint() const = 0;
   /// The nominal incision point it was built with (m, world).

@@ -84,6 +84,8 @@ struct ControllerConfig {
                                      ///< correction beta d acts at full gain only where the
                                      ///< lever |ER|/|TR| it acts through is at most this; nearer
                                      ///< the pivot its gain falls as |TR| (0: full gain always)
+  bool servo_lead{true};            ///< Enforce: add S qdd of the plan to the command, S the
+                                     ///< servos' lag from the robot's model (setServoLag)
   double speed_ramp_time_constants{5.0};  ///< 1, Enforce: the path speed goes from rest to
                                           ///< v_tissue in no less than this many 1/lambda
   ControlMethod method{ControlMethod::TaskPriority};  ///< the insertion law (docs/controllers.md)
