@@ -33,6 +33,7 @@ struct Observation {
   Vec q, qd;
   Eigen::Vector3d incision, incision_velocity, tip, axis;
   Mat J_flange, J_tip;  // 6 x n, world: [v; w] of the flange origin / the tool tip
+  Mat servo_lag;        // n x n, s: Kv^-1 M (zeros in kinematic mode)
   double path_s{0.0}, path_distance{0.0}, path_length{0.0};
   Eigen::Vector3d path_point, path_tangent;
   Truth truth;
@@ -59,6 +60,7 @@ py::object makeObservation(run::Simulation& sim, const run::Observation& o) {
   control::ArmJacobian J;
   control::pointJacobianWorld(arm, kd, Eigen::Vector3d::Zero(), J);
   obs.J_flange = J;
+  obs.servo_lag = o.servo_lag ? Mat(*o.servo_lag) : Mat(Mat::Zero(o.q->size(), o.q->size()));
   control::pointJacobianWorld(arm, kd, tool.p_FT(), J);
   obs.J_tip = J;
   const control::Path& path = sim.path();
@@ -205,6 +207,8 @@ class BuiltinPolicy {
   void reset(const py::object&) { stack_->reset(); }
   Vec step(const Observation& obs) {
     if (measured_) stack_->setIncisionEstimate(obs.incision, obs.incision_velocity);
+    // the servos' lag, as the built-in controller reads it (zeros: kinematic, no servos)
+    if (!obs.servo_lag.isZero(0.0)) stack_->setServoLag(control::JointMatrix(obs.servo_lag));
     control::JointVector q = obs.q;
     stack_->step(q, out_);
     return toVec(out_.qd_cmd);
@@ -235,6 +239,9 @@ void bindSimulation(py::module_& m) {
                     "m/s, world: its velocity (tracker; 0 when nominal)")
       .def_readonly("tip", &Observation::tip, "m, world: the tool tip from q")
       .def_readonly("axis", &Observation::axis, "1, world: the unit tool axis from q")
+      .def_readonly("servo_lag", &Observation::servo_lag,
+                    "n x n, s: the servos' lag Kv^-1 M from the robot's model (dynamic mode; zeros in "
+                    "kinematic): the servos follow qd_d when commanded qd_d + servo_lag qdd_d")
       .def_readonly("J_flange", &Observation::J_flange,
                     "6 x n, world: [v; w] of the flange origin = J_flange qd")
       .def_readonly("J_tip", &Observation::J_tip, "6 x n, world: [v; w] of the tool tip")

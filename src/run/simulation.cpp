@@ -75,6 +75,7 @@ struct Simulation::Episode {
   control::PeriodicIncisionEstimator breath;  // measured, noisy, a ventilator rate: the estimate
   Eigen::Vector3d f_W_filtered{Eigen::Vector3d::Zero()};  // N, the wrist force, low-passed
   control::JointVector qd_applied;  // rad/s, what the plant moved by over the last period
+  control::JointMatrix servo_lag;   // s, the servos' lag Kv^-1 M (control.servo_lead)
   sim::ClearanceMeasurement clearance;  // this step's, with a patient
   int clearance_min_part{-1};       // the part of the run's smallest clearance
   control::ControlStepResult res;
@@ -306,6 +307,11 @@ void Simulation::sense() {
   if (s.sensing.jointFilterCutoff() > 0.0) {
     e.q_sensed = e.joint_filter.update(e.q_sensed, e.qd_applied);
   }
+  if (sim::DynamicPlant* dp = plant_->dynamic()) {
+    // the robot's model at the joints the step starts from
+    dp->servoLag(e.servo_lag);
+    e.obs.servo_lag = &e.servo_lag;
+  }
   e.obs.k = e.k;
   e.obs.t_s = e.t;
 }
@@ -357,6 +363,7 @@ bool Simulation::advance(control::Controller& c) {
   if (scenario::tracksIncision(scenario_.control.incision_estimate)) {
     c.setIncisionEstimate(e.obs.p_WR, e.obs.v_WR);
   }
+  if (e.obs.servo_lag) c.setServoLag(*e.obs.servo_lag);
   if (clearance_) {
     // the clearance at the joints the step starts from; the controller reads it (the robot's
     // own model of itself and of the registered patient)

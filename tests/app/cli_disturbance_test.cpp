@@ -232,11 +232,14 @@ TEST(CliDisturbance, AnApproachThatCannotInsertEndsOnTheStallWatchdog) {
 
 // near the pivot the lateral path correction acts through the lever |ER|/|TR|: 10 urad of
 // unfiltered joint noise ends the paper's law (path_lever_max 0) on the watchdog; the default
-// lever of 2 lowers that gain there, and the run follows the whole path with the net idle
+// lever of 2 lowers that gain there, and the run follows the whole path with the net idle.
+// The servo lead is off here: it differentiates the plan, and unfiltered encoder noise in the
+// plan takes it to the net on 3 steps of 27000 (the joint filter, on by default under joint
+// noise, is what keeps that noise out; TheJointFilterCarriesTheRunThroughEncoderNoise)
 TEST(CliDisturbance, TheLateralGainFallingNearThePivotKeepsEncoderNoiseOffTheNet) {
   ScratchDir tmp("dist_lever");
   const std::string opts = "--quiet --no-plots --param 'expect={}' --param sensing.joint_noise_std=1e-5"
-                           " --param sensing.joint_filter_cutoff=0";
+                           " --param sensing.joint_filter_cutoff=0 --param control.servo_lead=false";
   const CommandResult lever = runShipped("default.yaml", opts, tmp / "l", tmp);
   EXPECT_EQ(lever.status, 0) << lever.err;
   const std::string m = readFile(tmp / "l/metrics.json");
@@ -251,6 +254,26 @@ TEST(CliDisturbance, TheLateralGainFallingNearThePivotKeepsEncoderNoiseOffTheNet
 // (the default, the same run as setting it): the noise's velocity no longer drives the tool
 // into the trocar, which stays within 0.1 mm of its anchor; fed from the pivot's own tracker
 // it is pushed past that
+// three times the paper's tissue speed on the sharp polyline (10 mm/s, measured estimate): the
+// servos lag the plan by S qdd (S = Kv^-1 M, the coupled inertia over the servo gains), and
+// the command's lead of as much (control.servo_lead, the default) keeps the RCM error within
+// 25 um and the path error within 10 um RMS with the net idle; without it, neither holds
+TEST(CliDisturbance, TheServoLeadHoldsTheRcmAtThreeTimesThePapersSpeed) {
+  ScratchDir tmp("dist_servo_lead");
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --param control.v_tissue=0.01"
+                           " --param control.incision_estimate=measured";
+  ASSERT_EQ(runShipped("sharp_corners.yaml", opts, tmp / "lead", tmp).status, 0);
+  ASSERT_EQ(runShipped("sharp_corners.yaml", opts + " --param control.servo_lead=false", tmp / "lag", tmp).status, 0);
+  const std::string lead = readFile(tmp / "lead/metrics.json"), lag = readFile(tmp / "lag/metrics.json");
+  EXPECT_EQ(jsonNumber(lead, "insertion.path_progress"), 1.0);
+  EXPECT_LE(jsonNumber(lead, "insertion.rcm_error_m.max"), 25e-6);
+  EXPECT_LE(jsonNumber(lead, "insertion.path_error_m.rms"), 10e-6);
+  EXPECT_EQ(jsonNumber(lead, "command.limited_steps"), 0.0);
+  EXPECT_LE(jsonNumber(lead, "command.max_jerk_ratio"), 0.9);
+  EXPECT_GT(jsonNumber(lag, "insertion.rcm_error_m.max"), 25e-6);
+  EXPECT_GT(jsonNumber(lag, "insertion.path_error_m.rms"), 10e-6);
+}
+
 // 20 um of trocar-reading noise on breathing.yaml (5 mm at 0.25 Hz): the breath model, on by
 // default with a noisy reading, averages the noise over 0.6 s without lagging the breath, where
 // the polynomial trackers (ventilator_rate: 0) pass it to the pivot; a ventilator rate read 2 %

@@ -37,6 +37,7 @@ class Delegate final : public control::Controller {
   void setIncisionEstimate(const Eigen::Vector3d& p, const Eigen::Vector3d& v) override {
     inner_->setIncisionEstimate(p, v);
   }
+  void setServoLag(const control::JointMatrix& S) override { inner_->setServoLag(S); }
   const Eigen::Vector3d& incisionPoint() const override { return inner_->incisionPoint(); }
   const Eigen::Vector3d& nominalIncisionPoint() const override { return inner_->nominalIncisionPoint(); }
   double pathDistance(const Eigen::Vector3d& p_W) const override { return inner_->pathDistance(p_W); }

@@ -141,6 +141,7 @@ test::Episode runOutside(Simulation& sim, control::Controller& mine) {
   while (!sim.done()) {
     const Observation& obs = sim.observation();
     if (sim.done()) break;
+    if (obs.servo_lag) mine.setServoLag(*obs.servo_lag);
     mine.step(*obs.q, out);
     if (sim.step(out.qd_cmd)) test::appendRow(sim, e.csv);
   }
@@ -236,7 +237,7 @@ TEST(Simulation, ItsContractIsCheckedWithClearErrors) {
 }
 
 TEST(Simulation, AWatchdogTripIsFollowedByAControlledStopOfRecordedSteps) {
-  Simulation sim(load("default.yaml", {{"watchdog.rcm_error_limit", "2e-6"}}), RCMSIM_MODEL_DIR);
+  Simulation sim(load("default.yaml", {{"watchdog.rcm_error_limit", "5e-7"}}), RCMSIM_MODEL_DIR);
   long long stop_samples = 0;
   double last_speed = 1.0;
   while (!sim.done()) {
@@ -281,6 +282,7 @@ class ShippedUntil final : public CommandSource {
         fail_at_(fail_at) {}
   const control::JointVector& command(const Observation& o) override {
     if (o.k == fail_at_) throw std::runtime_error("lost the arm");
+    if (o.servo_lag) mine_.setServoLag(*o.servo_lag);
     mine_.step(*o.q, out_);
     return out_.qd_cmd;
   }

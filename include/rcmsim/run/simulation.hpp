@@ -26,6 +26,9 @@ struct Observation {
   Eigen::Vector3d p_WR{Eigen::Vector3d::Zero()};  ///< m, world: the incision estimate
                                                   ///< (tracker, or nominal + registration)
   Eigen::Vector3d v_WR{Eigen::Vector3d::Zero()};  ///< m/s, world: its velocity (tracker)
+  /// s, the servos' lag S = Kv^-1 M from the robot's model (dynamic mode; null in kinematic):
+  /// the servos follow qd_d when commanded qd_d + S qdd_d (control.servo_lead)
+  const control::JointMatrix* servo_lag{nullptr};
 };
 
 /// A scenario, built once and stepped one control period at a time.
