@@ -115,8 +115,8 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # (2026-12-18; clearance: 2/3 of it), docs/patient.md
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 5.2e-6          # m, measured 3.5e-06
-  rcm_error_rms: 9.3e-7          # m, measured 6.22e-07
-  path_error_rms: 7.6e-6         # m, measured 5.2e-06
-  trocar_force_max: 0.2          # N, measured 0.139
+  rcm_error_max: 1.8e-6          # m, measured 1.24e-06
+  rcm_error_rms: 7.4e-7          # m, measured 4.94e-07
+  path_error_rms: 7.6e-6         # m, measured 5.13e-06
+  trocar_force_max: 0.18          # N, measured 0.126
   clearance_min: 0.028           # m, measured 0.0419 (the tool's shaft above the trocar)

@@ -117,6 +117,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # (2026-12-18, docs/disturbances.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_trocar_max: 6.5e-6   # m, measured 4.39e-06
-  rcm_error_max: 2.7e-5          # m, measured 1.83e-05
-  trocar_force_max: 0.19         # N, measured 0.147
+  rcm_error_trocar_max: 5.2e-6   # m, measured 3.51e-06
+  rcm_error_max: 1.3e-5          # m, measured 8.79e-06
+  trocar_force_max: 0.18         # N, measured 0.125

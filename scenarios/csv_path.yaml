@@ -27,9 +27,9 @@ path:
   corner_radius: 0.003           # m, corners rounded with 3 mm arcs (a sharp corner jolts the arm)
   file: csv_path.csv             # relative to this file's folder; header line and '#' allowed
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 1.1e-5          # m, measured 7.7e-06
-  rcm_error_rms: 1.3e-6          # m, measured 9.17e-07
-  path_error_rms: 7.5e-6         # m, measured 5.13e-06
+  rcm_error_max: 2.7e-6          # m, measured 1.83e-06
+  rcm_error_rms: 6.6e-7          # m, measured 4.43e-07
+  path_error_rms: 7.5e-6         # m, measured 5.01e-06

@@ -99,9 +99,9 @@ path:
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 5.2e-6          # m, measured 3.5e-06
-  rcm_error_rms: 9.3e-7          # m, measured 6.22e-07
-  path_error_rms: 7.6e-6         # m, measured 5.2e-06
+  rcm_error_max: 1.8e-6          # m, measured 1.24e-06
+  rcm_error_rms: 7.4e-7          # m, measured 4.94e-07
+  path_error_rms: 7.6e-6         # m, measured 5.13e-06

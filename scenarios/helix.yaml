@@ -32,9 +32,9 @@ path:
   turns: 2                       # number of turns
   points_per_turn: 64            # polyline points per turn
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 8.9e-6          # m, measured 5.98e-06
-  rcm_error_rms: 2.2e-6          # m, measured 1.5e-06
-  path_error_rms: 7.1e-6         # m, measured 5.77e-06
+  rcm_error_max: 2.7e-6          # m, measured 1.81e-06
+  rcm_error_rms: 1.3e-6          # m, measured 9.14e-07
+  path_error_rms: 7.1e-6         # m, measured 5.07e-06

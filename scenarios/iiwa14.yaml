@@ -105,6 +105,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # on 2026-12-18 (docs/robots.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 3.0e-6         # m, measured 2.01e-06
-  rcm_error_rms: 8.6e-7           # m, measured 5.8e-07
-  path_error_rms: 7.5e-6          # m, measured 5.1e-06
+  rcm_error_max: 1.5e-6         # m, measured 1.06e-06
+  rcm_error_rms: 7.4e-7           # m, measured 4.98e-07
+  path_error_rms: 7.5e-6          # m, measured 5.04e-06

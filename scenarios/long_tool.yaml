@@ -36,9 +36,9 @@ path:
     - [0.006, 0.006, -0.050]
     - [0.003, 0.008, -0.060]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 2.7e-6          # m, measured 1.8e-06
-  rcm_error_rms: 3.5e-7          # m, measured 2.35e-07
-  path_error_rms: 6.9e-6         # m, measured 4.65e-06
+  rcm_error_max: 9e-7          # m, measured 6.01e-07
+  rcm_error_rms: 2.5e-7          # m, measured 1.69e-07
+  path_error_rms: 6.9e-6         # m, measured 4.6e-06

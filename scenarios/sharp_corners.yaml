@@ -21,9 +21,9 @@ path:
     - [0.003, -0.002, -0.022]
     - [0.003, 0.003, -0.027]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 1.8e-5          # m, measured 1.23e-05
-  rcm_error_rms: 4.5e-6          # m, measured 3.02e-06
-  path_error_rms: 6.5e-6         # m, measured 4.53e-06
+  rcm_error_max: 9.6e-6          # m, measured 6.45e-06
+  rcm_error_rms: 2.8e-6          # m, measured 1.93e-06
+  path_error_rms: 6.2e-6         # m, measured 4.18e-06

@@ -41,10 +41,10 @@ path:
     - [-0.007, 0.002, -0.039]
     - [-0.002, -0.003, -0.043]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 7.6e-6          # m, measured 5.1e-06
-  rcm_error_rms: 1.5e-6          # m, measured 1.06e-06
-  path_error_rms: 7.2e-6         # m, measured 5.21e-06
-  trocar_force_max: 0.41         # N, measured 0.278
+  rcm_error_max: 3.1e-6          # m, measured 2.11e-06
+  rcm_error_rms: 1.2e-6          # m, measured 8.48e-07
+  path_error_rms: 7.2e-6         # m, measured 4.96e-06
+  trocar_force_max: 0.4         # N, measured 0.269

@@ -38,9 +38,9 @@ path:
     - [-0.004, 0.008, -0.038]
     - [-0.005, 0.003, -0.044]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # with control.limits enforce (2026-12-18, docs/command-limits.md)
+                                 # with control.limits enforce (2026-12-22, docs/command-limits.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 7.1e-6          # m, measured 4.79e-06
-  rcm_error_rms: 2.1e-6          # m, measured 1.43e-06
-  path_error_rms: 7.5e-6         # m, measured 5.78e-06
+  rcm_error_max: 4.7e-6          # m, measured 3.16e-06
+  rcm_error_rms: 1.2e-6          # m, measured 8.56e-07
+  path_error_rms: 7.5e-6         # m, measured 5.29e-06

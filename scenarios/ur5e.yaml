@@ -105,6 +105,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
                                  # on 2026-12-18 (docs/robots.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_max: 2.3e-6           # m, measured 1.55e-06
-  rcm_error_rms: 7.8e-7           # m, measured 5.24e-07
-  path_error_rms: 7.6e-6          # m, measured 5.18e-06
+  rcm_error_max: 1.5e-6           # m, measured 1.01e-06
+  rcm_error_rms: 7.2e-7           # m, measured 4.84e-07
+  path_error_rms: 7.6e-6          # m, measured 5.13e-06

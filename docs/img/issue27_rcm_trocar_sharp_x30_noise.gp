@@ -2,20 +2,20 @@
 # Written by rcmsim; re-run with: gnuplot issue27_rcm_trocar_sharp_x30_noise.gp  (writes issue27_rcm_trocar_sharp_x30_noise.png and issue27_rcm_trocar_sharp_x30_noise.svg)
 set encoding utf8
 $grid << EOD
-0 0 18.2554031
-1 0 19.1979178
-2 0 19.6273595
-3 0 19.7431362
+0 0 23.1224569
+1 0 23.0260492
+2 0 22.9068727
+3 0 23.6593674
 
-0 1 18.620524
-1 1 17.8987888
-2 1 19.6086601
-3 1 19.2761522
+0 1 22.9848928
+1 1 21.7186362
+2 1 22.2836145
+3 1 23.3339096
 
-0 2 19.6684546
-1 2 18.9568091
-2 2 20.2601302
-3 2 19.8239545
+0 2 23.2601488
+1 2 23.6370208
+2 2 23.6621281
+3 2 24.3715976
 
 EOD
 do for [fmt in "png svg"] {

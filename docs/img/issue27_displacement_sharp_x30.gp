@@ -1,0 +1,47 @@
+# rcmsim heatmap: trocar_displacement_max_m [um]
+# Written by rcmsim; re-run with: gnuplot issue27_displacement_sharp_x30.gp  (writes issue27_displacement_sharp_x30.png and issue27_displacement_sharp_x30.svg)
+set encoding utf8
+$grid << EOD
+0 0 33.2217922
+1 0 33.1049739
+2 0 33.0233299
+3 0 32.8995168
+
+0 1 33.2217922
+1 1 32.9728665
+2 1 33.7723947
+3 1 35.0554431
+
+0 2 33.2217922
+1 2 31.0612285
+2 2 35.427005
+3 2 38.8722562
+
+EOD
+do for [fmt in "png svg"] {
+  if (fmt eq "png") {
+    set terminal pngcairo size 1000,800 font "DejaVu Sans,11" enhanced linewidth 1.2
+    set output "issue27_displacement_sharp_x30.png"
+  } else {
+    set terminal svg size 1000,800 font "DejaVu Sans,11" enhanced linewidth 1.2 background "white"
+    set output "issue27_displacement_sharp_x30.svg"
+  }
+  set title "trocar_displacement_max_m [um]" noenhanced
+  set xlabel "disturbance.trocar_motion.amplitude[2]" noenhanced
+  set ylabel "disturbance.trocar_motion.frequency" noenhanced
+  set cblabel "um" noenhanced
+  set xrange [-0.5:3.5]
+  set yrange [-0.5:2.5]
+  set xtics ("0" 0, "0.002" 1, "0.004" 2, "0.006" 3)
+  set ytics ("0.1" 0, "0.25" 1, "0.5" 2)
+  set tics out nomirror
+  set palette defined (0 "#440154", 0.25 "#3b528b", 0.5 "#21918c", 0.75 "#5ec962", 1 "#fde725")
+  unset logscale cb
+  set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb "#9a9a9a" fillstyle solid noborder
+  set style textbox opaque noborder
+  plot $grid using 1:2:3 with image pixels notitle, \
+       $grid using 1:2:(sprintf("%.3g", $3)) with labels boxed notitle
+  unset object 1
+
+  unset output
+}
