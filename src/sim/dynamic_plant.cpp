@@ -53,7 +53,13 @@ DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrato
                      " integrator=\"implicit\"> (it sets another integrator)");
   }
   data_ = makeData(model_.get());
-  full_m_.assign(static_cast<std::size_t>(model_->nv) * static_cast<std::size_t>(model_->nv), 0.0);
+  // servoLag(): each dof's arm joint (-1: not the arm's), and 1 / kv of each arm joint's servo
+  arm_index_.assign(static_cast<std::size_t>(model_->nv), -1);
+  inv_kv_.assign(static_cast<std::size_t>(layout_.dof), 0.0);
+  for (int i = 0; i < layout_.dof; ++i) {
+    arm_index_[static_cast<std::size_t>(layout_.arm_dof[i])] = i;
+    inv_kv_[static_cast<std::size_t>(i)] = 1.0 / model_->actuator_gainprm[mjNGAIN * layout_.arm_act[i]];
+  }
   // the anchor's rest pose and the trocar springs, for a moving mount (setTrocarMotion)
   const mjModel* m = model_.get();
   const int tb = layout_.tissue_body;
@@ -163,15 +169,20 @@ std::array<double, 5> DynamicPlant::trocarJoints() const {
 }
 
 void DynamicPlant::servoLag(control::JointMatrix& S) const {
+  // M's sparse rows (MuJoCo's layout, as mj_fullM reads it): dof i holds M(i, j) for j = i and
+  // each ancestor of i in turn; only the arm's dofs enter S
   const mjModel* m = model_.get();
-  const int nv = m->nv;
-  mj_fullM(m, full_m_.data(), data_->qM);
-  S.resize(layout_.dof, layout_.dof);
-  for (int i = 0; i < layout_.dof; ++i) {
-    const double kv = m->actuator_gainprm[mjNGAIN * layout_.arm_act[i]];
+  const int n = layout_.dof;
+  S.setZero(n, n);
+  for (int i = 0; i < n; ++i) {
     const int vi = layout_.arm_dof[i];
-    for (int j = 0; j < layout_.dof; ++j) {
-      S(i, j) = full_m_[static_cast<std::size_t>(vi) * nv + layout_.arm_dof[j]] / kv;
+    int adr = m->dof_Madr[vi];
+    for (int v = vi; v >= 0; v = m->dof_parentid[v], ++adr) {
+      const int j = arm_index_[static_cast<std::size_t>(v)];
+      if (j < 0) continue;
+      const double M_ij = data_->qM[adr];
+      S(i, j) = M_ij * inv_kv_[static_cast<std::size_t>(i)];
+      S(j, i) = M_ij * inv_kv_[static_cast<std::size_t>(j)];
     }
   }
 }

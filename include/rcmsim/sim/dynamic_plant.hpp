@@ -154,7 +154,8 @@ class DynamicPlant {
   MjDataPtr data_;
   mutable bool poses_stale_{false};
   WorldLayout layout_;
-  mutable std::vector<mjtNum> full_m_;  // nv x nv, servoLag()'s dense inertia
+  std::vector<int> arm_index_;  // per dof: its arm joint, or -1 (servoLag)
+  std::vector<double> inv_kv_;  // per arm joint: 1 / its servo's kv (servoLag)
   double control_period_{0.0};
   int substeps_{1};
   Integrator integrator_{Integrator::kImplicitFast};
