@@ -53,12 +53,12 @@ DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrato
                      " integrator=\"implicit\"> (it sets another integrator)");
   }
   data_ = makeData(model_.get());
-  // servoLag(): each dof's arm joint (-1: not the arm's), and 1 / kv of each arm joint's servo
+  // servoLag(): each dof's arm joint (-1: not the arm's), and the kv of each arm joint's servo
   arm_index_.assign(static_cast<std::size_t>(model_->nv), -1);
-  inv_kv_.assign(static_cast<std::size_t>(layout_.dof), 0.0);
+  kv_.assign(static_cast<std::size_t>(layout_.dof), 0.0);
   for (int i = 0; i < layout_.dof; ++i) {
     arm_index_[static_cast<std::size_t>(layout_.arm_dof[i])] = i;
-    inv_kv_[static_cast<std::size_t>(i)] = 1.0 / model_->actuator_gainprm[mjNGAIN * layout_.arm_act[i]];
+    kv_[static_cast<std::size_t>(i)] = model_->actuator_gainprm[mjNGAIN * layout_.arm_act[i]];
   }
   // the anchor's rest pose and the trocar springs, for a moving mount (setTrocarMotion)
   const mjModel* m = model_.get();
@@ -181,8 +181,8 @@ void DynamicPlant::servoLag(control::JointMatrix& S) const {
       const int j = arm_index_[static_cast<std::size_t>(v)];
       if (j < 0) continue;
       const double M_ij = data_->qM[adr];
-      S(i, j) = M_ij * inv_kv_[static_cast<std::size_t>(i)];
-      S(j, i) = M_ij * inv_kv_[static_cast<std::size_t>(j)];
+      S(i, j) = M_ij / kv_[static_cast<std::size_t>(i)];
+      S(j, i) = M_ij / kv_[static_cast<std::size_t>(j)];
     }
   }
 }

@@ -155,7 +155,7 @@ class DynamicPlant {
   mutable bool poses_stale_{false};
   WorldLayout layout_;
   std::vector<int> arm_index_;  // per dof: its arm joint, or -1 (servoLag)
-  std::vector<double> inv_kv_;  // per arm joint: 1 / its servo's kv (servoLag)
+  std::vector<double> kv_;      // per arm joint: its servo's kv (servoLag)
   double control_period_{0.0};
   int substeps_{1};
   Integrator integrator_{Integrator::kImplicitFast};
