@@ -262,9 +262,8 @@ void ControlStack::commandScaled(const JointVector& f_task, const JointVector& g
       lead_.setZero(arm_.dof);
     }
     lead_limiter_.limit(lead_, lead_);
-    // the lead never takes the command past 0.9 of the limits where the plan alone stays
-    // inside them: it is scaled as a whole (its direction is the coupled inertia's)
-    // within 0.9 of the limits where it can be, else within them (the plan alone near them)
+    // scaled as a whole (its direction is the coupled inertia's) to keep the command within
+    // 0.9 of the limits where it can, else within them (the plan alone is near them)
     const double alpha_in = leadScale(out.qd_cmd, lead_, limiter_.lastCommand(),
                                       limiter_.lastAcceleration(), config_.limits, dt, 0.9, -1.0);
     state_.lead_scale = alpha_in >= 0.0
