@@ -139,7 +139,7 @@ void physicsStepOfTheRun(benchmark::State& state, scenario::PhysicsIntegrator in
   // the last recorded command is never applied by the runner (the run ends after it)
   rec.cmds.pop_back();
   sim::MjModelShared m(run::loadScenarioWorld(kModels + "/world.xml.in", s, run::setupRobot(s, kModels)));
-  sim::DynamicPlant plant(m, s.control.period, simIntegrator(integrator));
+  sim::DynamicPlant plant(m, s.control.period, simIntegrator(integrator), s.physics.contact_substeps);
   if (plant.substeps() != 1) throw std::runtime_error("bench: control.period != timestep");
   plant.reset(s.robot.initial_q);
   std::size_t k = 0;

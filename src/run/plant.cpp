@@ -49,8 +49,8 @@ class KinematicWorld final : public Plant {
 class MujocoWorld final : public Plant {
  public:
   MujocoWorld(sim::MjModelShared model, double period, sim::Integrator integrator,
-              const sim::TrocarMotion& motion)
-      : plant_(std::move(model), period, integrator), motion_(motion) {}
+              const sim::TrocarMotion& motion, int contact_substeps)
+      : plant_(std::move(model), period, integrator, contact_substeps), motion_(motion) {}
   void reset(const control::JointVector& q0) override {
     plant_.reset(q0);
     plant_.setTrocarMotion(motion_);
@@ -96,8 +96,10 @@ std::unique_ptr<Plant> makeKinematicPlant(const control::ArmModel& arm, control:
 }
 
 std::unique_ptr<Plant> makeDynamicPlant(sim::MjModelShared model, double period,
-                                        sim::Integrator integrator, const sim::TrocarMotion& motion) {
-  return std::make_unique<MujocoWorld>(std::move(model), period, integrator, motion);
+                                        sim::Integrator integrator, const sim::TrocarMotion& motion,
+                                        int contact_substeps) {
+  return std::make_unique<MujocoWorld>(std::move(model), period, integrator, motion,
+                                       contact_substeps);
 }
 
 }  // namespace rcmsim::run

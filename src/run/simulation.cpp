@@ -137,7 +137,7 @@ Simulation::Simulation(const scenario::Scenario& s, const std::string& model_dir
                               scenario_.physics.integrator == scenario::PhysicsIntegrator::kImplicit
                                   ? sim::Integrator::kImplicit
                                   : sim::Integrator::kImplicitFast,
-                              motion);
+                              motion, scenario_.physics.contact_substeps);
   } else {
     plant_ = makeKinematicPlant(
         arm_,

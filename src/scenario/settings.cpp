@@ -463,6 +463,13 @@ const std::vector<Setting<PhysicsConfig>>& physicsSettings() {
                 "every joint's velocity servo gets kv_i = bandwidth x M_ii(initial_q); at most "
                 "10 / `timestep`",
                 {kPositive}),
+      integer<C>("contact_substeps", RCMSIM_MEMBER(contact_substeps), "",
+                 "each physics step that starts with the tool shaft touching the trocar ring, or "
+                 "within 20 µm of it, is split into this many: the ring's contact (time constant "
+                 "2 ms) needs several steps per time constant, or its force and the shaft's play "
+                 "come out too large (docs/world-model.md); 1: no split. Steps away from the "
+                 "ring do not change",
+                 {intRange(1, 64)}),
   };
   return s;
 }

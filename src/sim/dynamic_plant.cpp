@@ -27,11 +27,17 @@ Eigen::Vector3d siteTranslation(const mjData* d, int site) {
 
 }  // namespace
 
-DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrator integrator)
+DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrator integrator,
+                           int contact_substeps)
     : model_(std::move(model)),
       control_period_(control_period),
+      contact_substeps_(contact_substeps),
       integrator_(integrator) {
   if (!model_) throw std::invalid_argument("DynamicPlant: model is null");
+  if (contact_substeps < 1 || contact_substeps > kMaxContactSubsteps) {
+    throw std::invalid_argument("contact_substeps: " + std::to_string(contact_substeps) +
+                                " must be in [1, " + std::to_string(kMaxContactSubsteps) + "]");
+  }
   // the control period must hold an integer number of physics steps
   const double h = model_->opt.timestep;
   const double ratio = control_period / h;
@@ -44,6 +50,8 @@ DynamicPlant::DynamicPlant(MjModelShared model, double control_period, Integrato
     throw std::invalid_argument(os.str());
   }
   substeps_ = static_cast<int>(n);
+  fine_model_ = *model_;
+  fine_model_.opt.timestep = h / contact_substeps_;
   layout_ = resolveWorldLayout(model_.get());
   if (integrator_ == Integrator::kImplicitFast) {
     implicit_fast_.emplace(model_.get());
@@ -85,6 +93,7 @@ void DynamicPlant::reset() {
   }
   mj_forward(m, d);
   clearWarnings(d);
+  f_ring_W_ = ringForceNow();
 }
 
 void DynamicPlant::reset(const control::JointVector& q) {
@@ -96,6 +105,7 @@ void DynamicPlant::reset(const control::JointVector& q) {
   for (int i = 0; i < layout_.dof; ++i) data_->qpos[layout_.arm_qpos[i]] = q[i];
   mj_forward(model_.get(), data_.get());
   clearWarnings(data_.get());
+  f_ring_W_ = ringForceNow();
 }
 
 StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
@@ -112,33 +122,22 @@ StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
     }
     d->ctrl[a] = u;
   }
-  // physics steps, each with bias forces (gravity + Coriolis) cancelled on arm and trocar
+  // physics steps of h, each split into contact_substeps_ when it starts at the ring; the
+  // ring force is their mean over the period, weighted by their length
+  f_ring_W_.setZero();
+  const double h = m->opt.timestep;
   for (int s = 0; s < substeps_; ++s) {
-    mj_step1(m, d);
-    for (int i = 0; i < layout_.dof; ++i) {
-      const int v = layout_.arm_dof[i];
-      d->qfrc_applied[v] = d->qfrc_bias[v];
-    }
-    for (int i = 0; i < 3; ++i) {
-      const int v = layout_.trocar_dof[i];
-      d->qfrc_applied[v] = d->qfrc_bias[v];
-    }
-    if (motion_.active()) {
-      // the springs and dampers pull towards the moving anchor: -k (x - a) - c (v - da/dt)
-      const Eigen::Vector3d a_R = motion_.offset_R(d->time);
-      const Eigen::Vector3d ad_R = motion_.velocity_R(d->time);
-      for (int i = 0; i < 3; ++i) {
-        d->qfrc_applied[layout_.trocar_dof[i]] += k_trocar_[i] * a_R[i] + c_trocar_[i] * ad_R[i];
+    if (contact_substeps_ > 1 && ringContactNear()) {
+      const double t0 = d->time;
+      const double w = 1.0 / (substeps_ * contact_substeps_);
+      for (int f = 0; f < contact_substeps_; ++f) {
+        physicsStep(&fine_model_);
+        f_ring_W_ += w * ringForceNow();
       }
-      if (layout_.tissue_mocap >= 0) {
-        const Eigen::Vector3d p = p_WR0_ + R_WR_ * a_R;
-        for (int i = 0; i < 3; ++i) d->mocap_pos[3 * layout_.tissue_mocap + i] = p[i];
-      }
-    }
-    if (integrator_ == Integrator::kImplicitFast) {
-      implicit_fast_->step2(m, d);
+      d->time = t0 + h;  // the clock a single step of h would give, not the sum of the parts
     } else {
-      mj_step2(m, d);
+      physicsStep(m);
+      f_ring_W_ += ringForceNow() / substeps_;
     }
   }
   // mj_step2 leaves the poses at the pre-integration state; they are refreshed on demand
@@ -148,6 +147,37 @@ StepStatus DynamicPlant::step(const control::JointVector& qd_cmd) {
   if (!stateFinite()) return StepStatus::kNonFinite;
   if (firstWarningIndex(d) >= 0) return StepStatus::kWarning;
   return StepStatus::kOk;
+}
+
+void DynamicPlant::physicsStep(const mjModel* m) {
+  // bias forces (gravity + Coriolis) cancelled on arm and trocar at the start of the step
+  mjData* d = data_.get();
+  mj_step1(m, d);
+  for (int i = 0; i < layout_.dof; ++i) {
+    const int v = layout_.arm_dof[i];
+    d->qfrc_applied[v] = d->qfrc_bias[v];
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int v = layout_.trocar_dof[i];
+    d->qfrc_applied[v] = d->qfrc_bias[v];
+  }
+  if (motion_.active()) {
+    // the springs and dampers pull towards the moving anchor: -k (x - a) - c (v - da/dt)
+    const Eigen::Vector3d a_R = motion_.offset_R(d->time);
+    const Eigen::Vector3d ad_R = motion_.velocity_R(d->time);
+    for (int i = 0; i < 3; ++i) {
+      d->qfrc_applied[layout_.trocar_dof[i]] += k_trocar_[i] * a_R[i] + c_trocar_[i] * ad_R[i];
+    }
+    if (layout_.tissue_mocap >= 0) {
+      const Eigen::Vector3d p = p_WR0_ + R_WR_ * a_R;
+      for (int i = 0; i < 3; ++i) d->mocap_pos[3 * layout_.tissue_mocap + i] = p[i];
+    }
+  }
+  if (integrator_ == Integrator::kImplicitFast) {
+    implicit_fast_->step2(m, d);
+  } else {
+    mj_step2(m, d);
+  }
 }
 
 void DynamicPlant::setBodyWrench(int body, const Eigen::Matrix<double, 6, 1>& f_W) {
@@ -257,7 +287,7 @@ Eigen::Vector3d DynamicPlant::p_WIncision() const {
   return siteTranslation(data_.get(), layout_.incision_site);
 }
 
-Eigen::Vector3d DynamicPlant::trocarContactForceWorld() const {
+Eigen::Vector3d DynamicPlant::ringForceNow() const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
@@ -275,6 +305,18 @@ Eigen::Vector3d DynamicPlant::trocarContactForceWorld() const {
     f_W += sign * (R_CW.transpose() * Eigen::Vector3d(f_C[0], f_C[1], f_C[2]));
   }
   return f_W;
+}
+
+bool DynamicPlant::ringContactNear() const {
+  const mjData* d = data_.get();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if ((c.geom1 == layout_.tool_geom && layout_.isRingGeom(c.geom2)) ||
+        (c.geom2 == layout_.tool_geom && layout_.isRingGeom(c.geom1))) {
+      return true;
+    }
+  }
+  return false;
 }
 
 int DynamicPlant::trocarContactCount() const {

@@ -66,6 +66,10 @@ void WorldConfig::validate() const {
     fail("trocar_ring_segments", trocar_ring_segments, "in [8, 32]");
   }
   requireNonNegative("trocar_friction", trocar_friction, "(dimensionless)");
+  if (!std::isfinite(trocar_contact_lookahead) || !(trocar_contact_lookahead >= 0.0) ||
+      !(trocar_contact_lookahead <= 1e-3)) {
+    fail("trocar_contact_lookahead", trocar_contact_lookahead, "in [0, 0.001] m");
+  }
   if (patient) patient->validate();
   for (const Eigen::Vector3d& p : scene_points_W) {
     if (!p.allFinite()) throw std::invalid_argument("scene_points_W: every point must be finite");

@@ -96,7 +96,9 @@ std::string ringGeoms(const WorldConfig& cfg) {
        << vec(c - half * t) << " " << vec(c + half * t) << "\" size=\"" << num(r_tube)
        << "\" material=\"trocar\" contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\""
        << num(cfg.trocar_friction) << " 0.005 0.0001\" solref=\""
-       << num(std::max(0.002, 2.0 * cfg.timestep)) << " 1\"/>\n";
+       << num(std::max(0.002, 2.0 * cfg.timestep)) << " 1\" margin=\""
+       << num(cfg.trocar_contact_lookahead) << "\" gap=\"" << num(cfg.trocar_contact_lookahead)
+       << "\"/>\n";
   }
   return os.str();
 }
@@ -105,13 +107,16 @@ std::string ringContactPairs(const WorldConfig& cfg) {
   // the contacts MuJoCo's dynamic detection would create for the shaft and each ring capsule,
   // as explicit pairs (the world uses collision="predefined": no broadphase per step). A pair
   // does not mix its geoms' parameters, so it states the mixed values: condim 3, the geoms'
-  // common friction as [slide slide spin roll roll], their common solref
+  // common friction as [slide slide spin roll roll], their common solref, and the ring's
+  // margin and gap: a shaft this close is a contact in the gap, without force (the plant's
+  // lookahead for its contact substeps)
   std::ostringstream os;
   for (int k = 0; k < cfg.trocar_ring_segments; ++k) {
     os << "    <pair geom1=\"tool_shaft\" geom2=\"trocar_ring_" << k << "\" condim=\"3\" friction=\""
        << num(cfg.trocar_friction) << " " << num(cfg.trocar_friction)
        << " 0.005 0.0001 0.0001\" solref=\"" << num(std::max(0.002, 2.0 * cfg.timestep))
-       << " 1\"/>\n";
+       << " 1\" margin=\"" << num(cfg.trocar_contact_lookahead) << "\" gap=\""
+       << num(cfg.trocar_contact_lookahead) << "\"/>\n";
   }
   return os.str();
 }

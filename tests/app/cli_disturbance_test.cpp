@@ -170,6 +170,27 @@ TEST(CliDisturbance, TheMeasuredEstimateLeavesTheTrocarAtItsAnchorWhereTheTracke
   EXPECT_GT(jsonNumber(js, "insertion.trocar_displacement_m.max"), 1e-4);
 }
 
+// a physics step shorter than the control period: the wrist sensor reads the ring force over
+// the whole period, not at its last physics step (which, read alone, held the ring's contact
+// at one phase of its rattle and biased the estimate 0.17 mm: the tool then pushed the trocar)
+TEST(CliDisturbance, TheMeasuredEstimateHoldsWithAPhysicsStepShorterThanThePeriod) {
+  ScratchDir tmp("dist_halfstep");
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --param "
+                           "control.incision_estimate=measured --param 'trocar.normal=[0.5, 0, 0.866]'";
+  const CommandResult full = runShipped("default.yaml", opts, tmp / "full", tmp);
+  const CommandResult half =
+      runShipped("default.yaml", opts + " --param physics.timestep=0.0005", tmp / "half", tmp);
+  ASSERT_EQ(full.status, 0) << full.err;
+  ASSERT_EQ(half.status, 0) << half.err;
+  const std::string jf = readFile(tmp / "full/metrics.json"), jh = readFile(tmp / "half/metrics.json");
+  const char* est = "insertion.incision_estimate_error_m.max";
+  const char* disp = "insertion.trocar_displacement_m.max";
+  EXPECT_GT(jsonNumber(jh, "insertion.trocar_force_n.max"), 0.0);  // the shaft meets the ring
+  EXPECT_LE(jsonNumber(jh, est), 2.0 * jsonNumber(jf, est));
+  EXPECT_LE(jsonNumber(jh, est), 20e-6);
+  EXPECT_LE(jsonNumber(jh, disp), 1.5 * jsonNumber(jf, disp));
+}
+
 // the wrist sensor's noise has its own seeded stream: it changes the run, the same seed repeats
 // it to the bit, and it is refused where no estimate reads it
 TEST(CliDisturbance, WristForceNoiseIsSeededAndReadOnlyByTheMeasuredEstimate) {

@@ -212,15 +212,15 @@ TEST(CliRun, ANonPositiveMaxTimeIsABadCommandLine) {
 TEST(CliRun, TheTrocarForceWatchdogAbortsWithExitThree) {
   ScratchDir tmp("run_force_watchdog");
   const std::string out = tmp / "out";
-  // sharp_corners touches the ring with about 0.07-0.14 N: a 0.05 N limit trips during insertion
+  // sharp_corners presses the ring with up to about 0.043 N: a 0.02 N limit trips during insertion
   const CommandResult r = runShipped(
-      "sharp_corners.yaml", "--quiet --no-plots --param watchdog.trocar_force_limit=0.05", out, tmp);
+      "sharp_corners.yaml", "--quiet --no-plots --param watchdog.trocar_force_limit=0.02", out, tmp);
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("watchdog: trocar force"), std::string::npos) << r.err;
   const std::string m = readFile(out + "/metrics.json");
   EXPECT_NE(m.find("\"completed\": false"), std::string::npos);
-  EXPECT_NE(m.find("exceeds watchdog.trocar_force_limit 0.05 N"), std::string::npos) << m;
-  EXPECT_GT(jsonNumber(m, "insertion.trocar_force_n.max"), 0.05);
+  EXPECT_NE(m.find("exceeds watchdog.trocar_force_limit 0.02 N"), std::string::npos) << m;
+  EXPECT_GT(jsonNumber(m, "insertion.trocar_force_n.max"), 0.02);
 }
 
 TEST(CliRun, AMuJoCoWarningAbortsWithExitThreeAndTheStepTime) {

@@ -9,6 +9,7 @@ rcmsim_test(sensing_test sensing_test.cpp LIBS rcmsim::run)
 rcmsim_test(runner_controller_test runner_controller_test.cpp LIBS rcmsim::run)
 rcmsim_test(simulation_test simulation_test.cpp LIBS rcmsim::run)
 rcmsim_test(robot_world_test robot_world_test.cpp LIBS rcmsim::run)
+rcmsim_test(contact_resolution_test contact_resolution_test.cpp LIBS rcmsim::run LABELS scenario)
 # the allocation check replaces the global operator new, which the sanitizers own: normal builds
 if(NOT RCMSIM_SANITIZE)
   rcmsim_test(simulation_alloc_test simulation_alloc_test.cpp LIBS rcmsim::run)

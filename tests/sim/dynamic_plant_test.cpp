@@ -437,6 +437,105 @@ TEST_F(DynamicPlantTest, PredefinedRingPairsMatchDynamicCollisionDetection) {
   EXPECT_LT(worst_disp, 1e-15);
 }
 
+TEST_F(DynamicPlantTest, RejectsContactSubstepsOutsideOneToSixtyFour) {
+  MjModelShared m = loadShared(WorldConfig{});
+  EXPECT_THROW(DynamicPlant(m, 0.001, Integrator::kImplicitFast, 0), std::invalid_argument);
+  EXPECT_THROW(DynamicPlant(m, 0.001, Integrator::kImplicitFast, 65), std::invalid_argument);
+  EXPECT_EQ(DynamicPlant(m, 0.001).contactSubsteps(), DynamicPlant::kDefaultContactSubsteps);
+  EXPECT_EQ(DynamicPlant(m, 0.001, Integrator::kImplicitFast, 64).contactSubsteps(), 64);
+}
+
+// away from the ring the split never happens: the run is the same to the bit
+TEST_F(DynamicPlantTest, StepsAwayFromTheRingDoNotDependOnContactSubsteps) {
+  MjModelShared m = loadShared(WorldConfig{});
+  DynamicPlant one(m, 0.001, Integrator::kImplicitFast, 1), four(m, 0.001, Integrator::kImplicitFast, 4);
+  JointVector cmd = JointVector::Zero(kTestArmDof);
+  cmd[1] = 0.1;
+  cmd[5] = -0.2;
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_EQ(one.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(four.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(one.trocarContactCount(), 0);
+  }
+  EXPECT_EQ(one.q(), four.q());
+  EXPECT_EQ(one.qd(), four.qd());
+  EXPECT_EQ(one.time(), four.time());
+}
+
+// copies the integrated state of `from` into `to` (same world, another timestep)
+void copyState(const DynamicPlant& from, DynamicPlant& to) {
+  const mjModel* m = from.model();
+  const mjData* a = from.data();
+  mjData* b = to.data();
+  mju_copy(b->qpos, a->qpos, m->nq);
+  mju_copy(b->qvel, a->qvel, m->nv);
+  mju_copy(b->qacc_warmstart, a->qacc_warmstart, m->nv);
+  mju_copy(b->mocap_pos, a->mocap_pos, 3 * m->nmocap);
+  mju_copy(b->mocap_quat, a->mocap_quat, 4 * m->nmocap);
+  b->time = a->time;
+}
+
+// a physics step that starts at the ring is exactly contact_substeps steps of h / contact_substeps:
+// the same state as a world whose timestep is that short, and the same mean ring force; the
+// clock still advances by h
+TEST_F(DynamicPlantTest, AStepAtTheRingIsSplitIntoShorterStepsOfTheSameWorld) {
+  WorldConfig cfg = toolThroughTrocarConfig();
+  DynamicPlant split(loadShared(cfg), 0.001, Integrator::kImplicitFast, 4);
+  WorldConfig fine_cfg = cfg;
+  fine_cfg.timestep = 0.001 / 4;
+  DynamicPlant fine(loadShared(fine_cfg), 0.001, Integrator::kImplicitFast, 1);
+  ASSERT_EQ(fine.substeps(), 4);
+  JointVector cmd = JointVector::Zero(kTestArmDof);
+  cmd[0] = 0.02;  // rad/s: the shaft pushes the ring sideways
+  int k = 0;
+  while (split.trocarContactCount() == 0 && k < 400) {
+    ASSERT_EQ(split.step(cmd), StepStatus::kOk);
+    ++k;
+  }
+  ASSERT_GT(split.trocarContactCount(), 0) << "the shaft never reached the ring";
+  for (int n = 0; n < 50; ++n) {
+    copyState(split, fine);
+    ASSERT_EQ(split.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(fine.step(cmd), StepStatus::kOk);
+    ASSERT_GT(split.trocarContactCount(), 0);
+    EXPECT_EQ(split.q(), fine.q()) << "step " << n;
+    EXPECT_EQ(split.qd(), fine.qd()) << "step " << n;
+    EXPECT_EQ(split.trocarJoints(), fine.trocarJoints()) << "step " << n;
+    EXPECT_LE((split.trocarContactForceWorld() - fine.trocarContactForceWorld()).norm(),
+              1e-14 * fine.trocarContactForce()) << "step " << n;
+    EXPECT_NEAR(split.time(), fine.time(), 1e-15);
+  }
+  EXPECT_NEAR(split.time(), (k + 50) * 0.001, 1e-12);  // the clock of whole steps
+  // and the split does change the step: the same state stepped whole lands elsewhere
+  DynamicPlant whole(loadShared(cfg), 0.001, Integrator::kImplicitFast, 1);
+  copyState(split, whole);
+  copyState(split, fine);
+  ASSERT_EQ(whole.step(cmd), StepStatus::kOk);
+  ASSERT_EQ(fine.step(cmd), StepStatus::kOk);
+  EXPECT_NE(whole.trocarJoints(), fine.trocarJoints());
+}
+
+// the ring force is the mean over the control period's physics steps, not the last one's
+TEST_F(DynamicPlantTest, TheRingForceIsTheMeanOverTheControlPeriod) {
+  MjModelShared m = loadShared(toolThroughTrocarConfig());
+  DynamicPlant each(m, 0.001, Integrator::kImplicitFast, 1), pair(m, 0.002, Integrator::kImplicitFast, 1);
+  JointVector cmd = JointVector::Zero(kTestArmDof);
+  cmd[0] = 0.02;
+  int checked = 0;
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_EQ(each.step(cmd), StepStatus::kOk);
+    const Eigen::Vector3d f_a = each.trocarContactForceWorld();
+    ASSERT_EQ(each.step(cmd), StepStatus::kOk);
+    const Eigen::Vector3d f_b = each.trocarContactForceWorld();
+    ASSERT_EQ(pair.step(cmd), StepStatus::kOk);
+    ASSERT_EQ(pair.q(), each.q());  // the same physics steps
+    const Eigen::Vector3d mean = 0.5 * (f_a + f_b);
+    EXPECT_LE((pair.trocarContactForceWorld() - mean).norm(), 1e-14 * (1.0 + mean.norm())) << k;
+    if ((f_a - f_b).norm() > 1e-6) ++checked;  // periods where the last step alone would differ
+  }
+  EXPECT_GT(checked, 10);
+}
+
 TEST_F(DynamicPlantTest, PlantsShareOneModel) {
   MjModelShared m = loadShared(WorldConfig{});
   DynamicPlant a(m, 0.001), b(m, 0.001);

@@ -58,6 +58,8 @@ TEST(WorldConfig, MessagesNameFieldValueAndExpectation) {
             "trocar_normal_stiffness: 0 must be > 0 N/m");
   EXPECT_EQ(validationMessage([](WorldConfig& c) { c.trocar_clearance = -0.001; }),
             "trocar_clearance: -0.001 must be in [0, 0.01] m");
+  EXPECT_EQ(validationMessage([](WorldConfig& c) { c.trocar_contact_lookahead = 0.002; }),
+            "trocar_contact_lookahead: 0.002 must be in [0, 0.001] m");
   EXPECT_EQ(validationMessage([](WorldConfig& c) { c.trocar_ring_segments = 4; }),
             "trocar_ring_segments: 4 must be in [8, 32]");
   EXPECT_EQ(validationMessage([](WorldConfig& c) { c.q_initial[2] = std::nan(""); }),

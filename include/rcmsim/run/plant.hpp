@@ -60,8 +60,9 @@ class Plant {
 std::unique_ptr<Plant> makeKinematicPlant(const control::ArmModel& arm, control::PlantMode mode,
                                           double period, const Eigen::Vector3d& p_WR);
 /// The MuJoCo plant on `model`, stepped every `period` (s) with `integrator`, its trocar mount
-/// moving by `motion`.
+/// moving by `motion`, each physics step at the ring split into `contact_substeps`.
 std::unique_ptr<Plant> makeDynamicPlant(sim::MjModelShared model, double period,
-                                        sim::Integrator integrator, const sim::TrocarMotion& motion);
+                                        sim::Integrator integrator, const sim::TrocarMotion& motion,
+                                        int contact_substeps);
 
 }  // namespace rcmsim::run

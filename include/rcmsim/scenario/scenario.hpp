@@ -148,6 +148,9 @@ struct PhysicsConfig {
   // 2000 rad/s is a 0.5 ms time constant, so that a servo settles within a 1 ms control period
   // (docs/robots.md); in (0, 10 / timestep]
   double servo_bandwidth{2000.0};
+  // steps each physics step that starts with the shaft at the trocar ring is split into
+  // (sim::DynamicPlant); 1: none
+  int contact_substeps{4};
 };
 
 /// A rigid placement {xyz, rpy}: translation (m) and URDF-convention roll-pitch-yaw (rad,

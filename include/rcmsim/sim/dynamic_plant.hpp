@@ -37,6 +37,13 @@ enum class StepStatus {
 ///    Integrator::kImplicit. This cancels gravity and
 ///    Coriolis/centrifugal forces of the arm (with the tool) exactly at the start of each
 ///    physics step; contact forces are not compensated.
+///  - A physics step that starts with the tool shaft touching a ring capsule, or within the
+///    world's `trocar_contact_lookahead` of one (a contact in the pairs' gap), is split into
+///    `contact_substeps` equal steps of h / contact_substeps. The ring's contact has MuJoCo's
+///    stiffest time constant at 1 ms, 2 ms = 2 h: at that step its force and the shaft's play
+///    are not resolved (a wedged shaft rattles between two capsules at 500 Hz, the peak force
+///    comes out 5 times the converged one; docs/world-model.md has the convergence study).
+///    Steps without contact are unchanged, and the clock advances by exactly h either way.
 ///
 /// Preconditions: the model comes from loadWorld() (names of WorldLayout present); T/h is an
 /// integer within 1e-9 (validated). The plant shares the model read-only (many plants, e.g.
@@ -48,7 +55,14 @@ class DynamicPlant {
   /// `integrator`, and resets it; throws std::invalid_argument for a bad period, WorldError for
   /// a model without the world's named elements or one the integrator does not support.
   DynamicPlant(MjModelShared model, double control_period,
-               Integrator integrator = Integrator::kImplicitFast);
+               Integrator integrator = Integrator::kImplicitFast,
+               int contact_substeps = kDefaultContactSubsteps);
+
+  /// Physics steps per physics step in contact with the ring (1: no split). 4 resolves the
+  /// ring contact's 2 ms time constant with 8 steps at the default 1 ms timestep.
+  static constexpr int kDefaultContactSubsteps = 4;
+  /// The largest contact_substeps the constructor takes.
+  static constexpr int kMaxContactSubsteps = 64;
 
   /// Resets to the model's "initial" keyframe (arm at the configured initial angles, trocar at
   /// rest, zero velocities, time 0) and clears the warning counters.
@@ -111,8 +125,11 @@ class DynamicPlant {
   /// moves with the anchor; the nominal point without a trocar motion).
   Eigen::Vector3d p_WIncision() const;
   /// Returns the total force the tool shaft exerts on the trocar ring, in the world frame (N):
-  /// the sum over tool/ring contacts of normal plus friction forces (mj_contactForce).
-  Eigen::Vector3d trocarContactForceWorld() const;
+  /// the sum over tool/ring contacts of normal plus friction forces (mj_contactForce), averaged
+  /// over the physics steps of the last control period, each weighted by its length (what a
+  /// force sensor sampled at the control rate behind an anti-aliasing filter reads); after a
+  /// reset, the force at the reset state.
+  Eigen::Vector3d trocarContactForceWorld() const { return f_ring_W_; }
   /// Returns the norm of trocarContactForceWorld() (N).
   double trocarContactForce() const { return trocarContactForceWorld().norm(); }
   /// Returns the number of active tool/ring contacts.
@@ -125,6 +142,8 @@ class DynamicPlant {
   double time() const { return data_->time; }
   /// Returns the number of physics steps per control period.
   int substeps() const { return substeps_; }
+  /// Returns the number of steps a physics step in contact with the ring is split into.
+  int contactSubsteps() const { return contact_substeps_; }
   /// Returns the control period (s).
   double controlPeriod() const { return control_period_; }
   /// Returns the integrator that advances the plant.
@@ -149,6 +168,13 @@ class DynamicPlant {
  private:
   /// Runs mj_kinematics when the poses lag the integrated state (after step()).
   void ensurePoses() const;
+  /// One physics step of the model `m` (the shared one, or fine_model_): bias compensation,
+  /// the moving anchor, the integrator.
+  void physicsStep(const mjModel* m);
+  /// The force on the ring at the last physics step (N, world).
+  Eigen::Vector3d ringForceNow() const;
+  /// True when the last physics step found the shaft touching a ring capsule or in a pair's gap.
+  bool ringContactNear() const;
 
   MjModelShared model_;
   MjDataPtr data_;
@@ -158,6 +184,11 @@ class DynamicPlant {
   std::vector<double> kv_;      // per arm joint: its servo's kv (servoLag)
   double control_period_{0.0};
   int substeps_{1};
+  int contact_substeps_{1};
+  // the shared model with opt.timestep = h / contact_substeps_, for the steps in contact: a
+  // shallow copy (its arrays are the shared model's, read-only; model_ keeps them alive)
+  mjModel fine_model_{};
+  Eigen::Vector3d f_ring_W_{Eigen::Vector3d::Zero()};  // N, the ring force over the last period
   Integrator integrator_{Integrator::kImplicitFast};
   std::optional<ImplicitFastStep> implicit_fast_;  // set for Integrator::kImplicitFast
   TrocarMotion motion_{};

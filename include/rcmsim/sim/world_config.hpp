@@ -30,6 +30,10 @@ struct WorldConfig {
   double trocar_ring_tube_radius{0.002};          ///< m, radius of each ring capsule
   int trocar_ring_segments{12};                   ///< number of capsules in the ring (8..32)
   double trocar_friction{0.1};                    ///< tool/ring sliding friction coefficient (>= 0)
+  /// m, the tool/ring pairs' margin and gap (>= 0, <= 1e-3): MuJoCo reports the shaft within
+  /// this distance of a ring capsule as a contact in the gap, which exerts no force; the plant
+  /// reads it to split the next physics step before the contact starts (DynamicPlant)
+  double trocar_contact_lookahead{2e-5};
   /// The arm's MJCF fragments (description::generateArmMjcf): <mesh> assets, the body tree
   /// (holding the line ${tool_body} in the tool body) and the velocity servos act1..actN.
   std::string arm_assets;
