@@ -296,7 +296,7 @@ TEST(CliDisturbance, TheServoLeadHoldsTheRcmAtThreeTimesThePapersSpeed) {
 }
 
 // 20 um of trocar-reading noise on breathing.yaml (5 mm at 0.25 Hz): the breath model, on by
-// default with a noisy reading, averages the noise over 0.6 s without lagging the breath, where
+// default with a noisy reading, averages the noise over 0.7 s without lagging the breath, where
 // the polynomial trackers (ventilator_rate: 0) pass it to the pivot; a ventilator rate read 2 %
 // off costs little (the doubled oscillator), and the trackers' keys are refused beside it
 TEST(CliDisturbance, TheBreathModelKeepsTrackerNoiseOffThePivot) {

@@ -104,7 +104,7 @@ struct SensingConfig {
   // Hz, the breathing rate the estimate's breath model assumes (a ventilated patient: read from
   // the ventilator; 0: no breath model); unset: disturbance.trocar_motion.frequency
   std::optional<double> ventilator_rate;
-  double breathing_filter{0.6};         // s, time constant of the estimate with the breath model
+  double breathing_filter{0.7};         // s, time constant of the estimate with the breath model
                                         // (`measured` with noisy readings; >= 4 periods, <= 5)
   static constexpr double kAutoJointFilterCutoff = 5.0;  // Hz, with joint noise
   /// Hz: joint_filter_cutoff, or its default for the noise (0 without joint noise).
