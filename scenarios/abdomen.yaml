@@ -112,11 +112,11 @@ path:
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # (2026-12-18; clearance: 2/3 of it), docs/patient.md
+                                 # (2026-12-22; clearance: 2/3 of it), docs/patient.md
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
   rcm_error_max: 1.8e-6          # m, measured 1.24e-06
   rcm_error_rms: 7.4e-7          # m, measured 4.94e-07
   path_error_rms: 7.6e-6         # m, measured 5.13e-06
-  trocar_force_max: 0.18          # N, measured 0.126
+  trocar_force_max: 0.059         # N, measured 0.0395
   clearance_min: 0.028           # m, measured 0.0419 (the tool's shaft above the trocar)

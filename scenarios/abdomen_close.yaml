@@ -114,13 +114,13 @@ path:
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # (2026-12-18), docs/patient.md
+                                 # (2026-12-22), docs/patient.md
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
   rcm_error_max: 9.7e-7          # m, measured 6.51e-07
   rcm_error_rms: 4.3e-7          # m, measured 2.9e-07
   path_error_rms: 7.6e-6         # m, measured 5.09e-06
-  trocar_force_max: 0.2          # N, measured 0.138
+  trocar_force_max: 0.059        # N, measured 0.0394
   # the nearest part is the flange, on the tool axis: no redundancy moves it; without the task
   # (control.clearance.gain: 0) link7 comes to 0.0335 m and this fails
   clearance_min: 0.036           # m, measured 0.0386

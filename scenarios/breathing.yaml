@@ -114,9 +114,9 @@ path:
     - [0.000043, 0.015983, -0.040271]
     - [0.000000, 0.016000, -0.041000]
 expect:                          # exit 4 when missed; each band is 1.5x the value measured
-                                 # (2026-12-18, docs/disturbances.md)
+                                 # (2026-12-22, docs/disturbances.md)
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
-  rcm_error_trocar_max: 5.2e-6   # m, measured 3.51e-06
-  rcm_error_max: 1.3e-5          # m, measured 8.79e-06
-  trocar_force_max: 0.18         # N, measured 0.125
+  rcm_error_trocar_max: 5.1e-6   # m, measured 3.46e-06
+  rcm_error_max: 8.7e-6          # m, measured 5.8e-06
+  trocar_force_max: 0.061        # N, measured 0.0407

@@ -45,6 +45,6 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
   rcm_error_max: 3.1e-6          # m, measured 2.11e-06
-  rcm_error_rms: 1.2e-6          # m, measured 8.15e-07
+  rcm_error_rms: 1.2e-6          # m, measured 8.16e-07
   path_error_rms: 7.2e-6         # m, measured 4.93e-06
-  trocar_force_max: 0.31         # N, measured 0.209
+  trocar_force_max: 0.18         # N, measured 0.122

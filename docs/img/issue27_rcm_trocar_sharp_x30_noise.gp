@@ -2,20 +2,20 @@
 # Written by rcmsim; re-run with: gnuplot issue27_rcm_trocar_sharp_x30_noise.gp  (writes issue27_rcm_trocar_sharp_x30_noise.png and issue27_rcm_trocar_sharp_x30_noise.svg)
 set encoding utf8
 $grid << EOD
-0 0 23.1224569
-1 0 23.0260492
-2 0 22.9068727
-3 0 23.6593674
+0 0 13.7820858
+1 0 14.3380365
+2 0 14.381953
+3 0 14.5042554
 
-0 1 22.9848928
-1 1 21.7186362
-2 1 22.2836145
-3 1 23.3339096
+0 1 14.340146
+1 1 13.924988
+2 1 15.5207021
+3 1 15.5947702
 
-0 2 23.2601488
-1 2 23.6370208
-2 2 23.6621281
-3 2 24.3715976
+0 2 14.4090693
+1 2 14.7025995
+2 2 14.2243651
+3 2 13.9142415
 
 EOD
 do for [fmt in "png svg"] {
