@@ -120,7 +120,7 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
   rcm_error_max: 9.7e-7          # m, measured 6.51e-07
   rcm_error_rms: 4.3e-7          # m, measured 2.9e-07
   path_error_rms: 7.6e-6         # m, measured 5.09e-06
-  trocar_force_max: 0.059        # N, measured 0.0394
+  trocar_force_max: 0.087        # N, measured 0.0582
   # the nearest part is the flange, on the tool axis: no redundancy moves it; without the task
   # (control.clearance.gain: 0) link7 comes to 0.0335 m and this fails
   clearance_min: 0.036           # m, measured 0.0386

@@ -118,5 +118,5 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
   admissible: true               # every joint command within its velocity, acceleration, jerk limits
   path_progress_min: 1.0         # the whole path is followed
   rcm_error_trocar_max: 5.1e-6   # m, measured 3.46e-06
-  rcm_error_max: 8.7e-6          # m, measured 5.8e-06
-  trocar_force_max: 0.061        # N, measured 0.0407
+  rcm_error_max: 8.6e-6          # m, measured 5.77e-06
+  trocar_force_max: 0.09         # N, measured 0.06

@@ -47,4 +47,4 @@ expect:                          # exit 4 when missed; each band is 1.5x the val
   rcm_error_max: 3.1e-6          # m, measured 2.11e-06
   rcm_error_rms: 1.2e-6          # m, measured 8.5e-07
   path_error_rms: 7.2e-6         # m, measured 4.96e-06
-  trocar_force_max: 0.17        # N, measured 0.116
+  trocar_force_max: 0.17        # N, measured 0.127

@@ -2,20 +2,20 @@
 # Written by rcmsim; re-run with: gnuplot issue27_displacement_sharp_x30.gp  (writes issue27_displacement_sharp_x30.png and issue27_displacement_sharp_x30.svg)
 set encoding utf8
 $grid << EOD
-0 0 33.1697056
-1 0 33.0535777
-2 0 32.9476612
-3 0 32.837091
+0 0 33.1992692
+1 0 33.0981898
+2 0 32.9723138
+3 0 32.8524744
 
-0 1 33.1697056
-1 1 32.8877346
-2 1 33.705686
-3 1 34.9859316
+0 1 33.1992692
+1 1 32.9090576
+2 1 33.7011436
+3 1 35.0250399
 
-0 2 33.1697056
-1 2 31.0838468
-2 2 35.4788057
-3 2 38.5995218
+0 2 33.1992692
+1 2 31.1567097
+2 2 35.5734191
+3 2 38.663807
 
 EOD
 do for [fmt in "png svg"] {

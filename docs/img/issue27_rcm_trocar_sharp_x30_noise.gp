@@ -2,20 +2,20 @@
 # Written by rcmsim; re-run with: gnuplot issue27_rcm_trocar_sharp_x30_noise.gp  (writes issue27_rcm_trocar_sharp_x30_noise.png and issue27_rcm_trocar_sharp_x30_noise.svg)
 set encoding utf8
 $grid << EOD
-0 0 13.7820858
-1 0 14.3380365
-2 0 14.381953
-3 0 14.5042554
+0 0 17.9893521
+1 0 18.9197796
+2 0 18.8726822
+3 0 18.6436571
 
-0 1 14.340146
-1 1 13.924988
-2 1 15.5207021
-3 1 15.5947702
+0 1 18.9866038
+1 1 17.9481406
+2 1 19.2867492
+3 1 19.8160765
 
-0 2 14.4090693
-1 2 14.7025995
-2 2 14.2243651
-3 2 13.9142415
+0 2 18.8846824
+1 2 19.1585934
+2 2 19.0202464
+3 2 18.7190097
 
 EOD
 do for [fmt in "png svg"] {

@@ -465,10 +465,10 @@ const std::vector<Setting<PhysicsConfig>>& physicsSettings() {
                 {kPositive}),
       integer<C>("contact_substeps", RCMSIM_MEMBER(contact_substeps), "",
                  "each physics step that starts with the tool shaft touching the trocar ring, or "
-                 "within 20 µm of it, is split into this many: the ring's contact (time constant "
-                 "2 ms) needs several steps per time constant, or its force and the shaft's play "
-                 "come out too large (docs/world-model.md); 1: no split. Steps away from the "
-                 "ring do not change",
+                 "within 20 µm of it, is split into this many: at 1 ms a shaft wedged in the ring "
+                 "is not resolved, and its force and play come out too large (2: the peak force at "
+                 "most 3 times the converged one, 8: converged; docs/world-model.md); 1: no split. "
+                 "Steps away from the ring do not change",
                  {intRange(1, 64)}),
   };
   return s;

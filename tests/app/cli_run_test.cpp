@@ -227,9 +227,12 @@ TEST(CliRun, AMuJoCoWarningAbortsWithExitThreeAndTheStepTime) {
   ScratchDir tmp("run_mujoco_warning");
   const std::string out = tmp / "out";
   // a 1e9 N/m trocar mount is far too stiff for the 1 ms explicit spring: once the tool touches
-  // the ring the trocar's motion grows until MuJoCo flags a bad acceleration
+  // the ring the trocar's motion grows until MuJoCo flags a bad acceleration (the force
+  // watchdog, which would trip a step before, is raised out of the way)
   const CommandResult r = runShipped(
-      "default.yaml", "--quiet --no-plots --param trocar.stiffness=1e9", out, tmp);
+      "default.yaml",
+      "--quiet --no-plots --param trocar.stiffness=1e9 --param watchdog.trocar_force_limit=1e6", out,
+      tmp);
   EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("run aborted: MuJoCo warning: mjWARN_BADQACC"), std::string::npos) << r.err;
   const std::string m = readFile(out + "/metrics.json");

@@ -1,7 +1,7 @@
 // The shaft wedged in the trocar ring, resolved in time: physics.contact_substeps splits the
 // physics steps at the ring, and the ring's force converges as the steps shrink. At one 1 ms
-// step per period (contact_substeps 1) the ring's 2 ms contact is not resolved: a wedged shaft
-// rattles between two capsules and the peak force comes out several times the converged one.
+// step per period (contact_substeps 1) the wedge is not resolved: its two contacts take turns
+// and the peak force comes out several times the converged one.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -33,15 +33,16 @@ RingFigures wedged(int contact_substeps) {
 }
 
 TEST(ContactResolution, TheRingForceOfAWedgedShaftConvergesAsThePhysicsStepsAtTheRingShrink) {
-  const RingFigures off = wedged(1), standard = wedged(4), fine = wedged(16);
-  std::printf("  peak (mean) ring force: 1 step %.4g (%.3g) N, 4 steps %.4g (%.3g) N,"
+  const RingFigures off = wedged(1), standard = wedged(2), fine = wedged(16);
+  std::printf("  peak (mean) ring force: 1 step %.4g (%.3g) N, 2 steps %.4g (%.3g) N,"
               " 16 steps %.4g (%.3g) N\n",
               off.force_max_n, off.force_mean_n, standard.force_max_n, standard.force_mean_n,
               fine.force_max_n, fine.force_mean_n);
   ASSERT_GT(fine.force_max_n, 0.005);  // the shaft does press the ring
-  // unresolved, the peak is several times the converged one; at the default it is within 2.5x
-  EXPECT_GT(off.force_max_n, 3.0 * fine.force_max_n);
-  EXPECT_LT(standard.force_max_n, 2.5 * fine.force_max_n);
+  // unresolved, the peak is several times the converged one (6x); at the default, 2 steps, it
+  // is at most 3.5x, and the force converges from above (the default overstates it)
+  EXPECT_GT(off.force_max_n, 5.0 * fine.force_max_n);
+  EXPECT_LT(standard.force_max_n, 3.5 * fine.force_max_n);
   EXPECT_LT(fine.force_max_n, standard.force_max_n);
   EXPECT_LT(standard.force_max_n, off.force_max_n);
 }

@@ -150,7 +150,7 @@ struct PhysicsConfig {
   double servo_bandwidth{2000.0};
   // steps each physics step that starts with the shaft at the trocar ring is split into
   // (sim::DynamicPlant); 1: none
-  int contact_substeps{4};
+  int contact_substeps{2};
 };
 
 /// A rigid placement {xyz, rpy}: translation (m) and URDF-convention roll-pitch-yaw (rad,

@@ -39,11 +39,11 @@ enum class StepStatus {
 ///    physics step; contact forces are not compensated.
 ///  - A physics step that starts with the tool shaft touching a ring capsule, or within the
 ///    world's `trocar_contact_lookahead` of one (a contact in the pairs' gap), is split into
-///    `contact_substeps` equal steps of h / contact_substeps. The ring's contact has MuJoCo's
-///    stiffest time constant at 1 ms, 2 ms = 2 h: at that step its force and the shaft's play
-///    are not resolved (a wedged shaft rattles between two capsules at 500 Hz, the peak force
-///    comes out 5 times the converged one; docs/world-model.md has the convergence study).
-///    Steps without contact are unchanged, and the clock advances by exactly h either way.
+///    `contact_substeps` equal steps of h / contact_substeps. At 1 ms a shaft wedged in the
+///    ring is not resolved: its two contacts take turns, the peak ring force comes out 5 times
+///    the converged one and the shaft's play 1.8 times (a softer contact does not cure it;
+///    docs/world-model.md has the convergence study). Steps without contact are unchanged, and
+///    the clock advances by exactly h either way.
 ///
 /// Preconditions: the model comes from loadWorld() (names of WorldLayout present); T/h is an
 /// integer within 1e-9 (validated). The plant shares the model read-only (many plants, e.g.
@@ -58,9 +58,11 @@ class DynamicPlant {
                Integrator integrator = Integrator::kImplicitFast,
                int contact_substeps = kDefaultContactSubsteps);
 
-  /// Physics steps per physics step in contact with the ring (1: no split). 4 resolves the
-  /// ring contact's 2 ms time constant with 8 steps at the default 1 ms timestep.
-  static constexpr int kDefaultContactSubsteps = 4;
+  /// Physics steps per physics step in contact with the ring (1: no split). At the default
+  /// 1 ms timestep, 2 leaves the peak ring force at most 3 times the converged one and the RCM
+  /// error to the trocar centre within 40 %, both from above; 8 converges them, at about half
+  /// the speed of a run that touches the ring a quarter of the time (docs/world-model.md).
+  static constexpr int kDefaultContactSubsteps = 2;
   /// The largest contact_substeps the constructor takes.
   static constexpr int kMaxContactSubsteps = 64;
 
