@@ -175,8 +175,11 @@ TEST(CliDisturbance, TheMeasuredEstimateLeavesTheTrocarAtItsAnchorWhereTheTracke
 // at one phase of its rattle and biased the estimate 0.17 mm: the tool then pushed the trocar)
 TEST(CliDisturbance, TheMeasuredEstimateHoldsWithAPhysicsStepShorterThanThePeriod) {
   ScratchDir tmp("dist_halfstep");
+  // the steps at the ring unsplit (physics.contact_substeps 1), so that the reading is made of
+  // whole physics steps at the ring, whose rattle the period's mean must average
   const std::string opts = "--quiet --no-plots --param 'expect={}' --param "
-                           "control.incision_estimate=measured --param 'trocar.normal=[0.5, 0, 0.866]'";
+                           "control.incision_estimate=measured --param 'trocar.normal=[0.5, 0, 0.866]' "
+                           "--param physics.contact_substeps=1";
   const CommandResult full = runShipped("default.yaml", opts, tmp / "full", tmp);
   const CommandResult half =
       runShipped("default.yaml", opts + " --param physics.timestep=0.0005", tmp / "half", tmp);
