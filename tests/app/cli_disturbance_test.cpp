@@ -170,6 +170,32 @@ TEST(CliDisturbance, TheMeasuredEstimateLeavesTheTrocarAtItsAnchorWhereTheTracke
   EXPECT_GT(jsonNumber(js, "insertion.trocar_displacement_m.max"), 1e-4);
 }
 
+// the noise target on the case where it is closest (default.yaml, 6 mm at 0.25 Hz,
+// normal vertical): with 20 um of tracker and 10 urad of joint noise, at default settings, the
+// RCM error to the trocar centre stays within twice the noise-free figure (1.86x measured with
+// the 0.7 s breath model; 2.01x with 0.6 s), and the safety net stays idle
+TEST(CliDisturbance, TrackerAndJointNoiseCostAtMostTwiceTheNoiseFreeRcmError) {
+  ScratchDir tmp("dist_noise_ratio");
+  const std::string opts = "--quiet --no-plots --param 'expect={}' --param "
+                           "control.incision_estimate=measured --param "
+                           "'disturbance.trocar_motion.amplitude=[0, 0, 0.006]' --param "
+                           "disturbance.trocar_motion.frequency=0.25";
+  const CommandResult clean = runShipped("default.yaml", opts, tmp / "clean", tmp);
+  const CommandResult noisy = runShipped(
+      "default.yaml",
+      opts + " --param sensing.trocar_noise_std=2e-5 --param sensing.joint_noise_std=1e-5",
+      tmp / "noisy", tmp);
+  ASSERT_EQ(clean.status, 0) << clean.err;
+  ASSERT_EQ(noisy.status, 0) << noisy.err;
+  const std::string jc = readFile(tmp / "clean/metrics.json"), jn = readFile(tmp / "noisy/metrics.json");
+  const char* rcm = "insertion.rcm_error_trocar_m.max";
+  EXPECT_GT(jsonNumber(jn, rcm), jsonNumber(jc, rcm));  // the noise does cost something
+  EXPECT_LE(jsonNumber(jn, rcm), 2.0 * jsonNumber(jc, rcm));
+  EXPECT_EQ(jsonNumber(jn, "insertion.path_progress"), 1.0);
+  EXPECT_EQ(jsonNumber(jn, "command.limited_steps"), 0.0);
+  EXPECT_LE(jsonNumber(jn, "command.max_jerk_ratio"), 0.9);
+}
+
 // a physics step shorter than the control period: the wrist sensor reads the ring force over
 // the whole period, not at its last physics step (which, read alone, held the ring's contact
 // at one phase of its rattle and biased the estimate 0.17 mm: the tool then pushed the trocar)

@@ -515,6 +515,33 @@ TEST_F(DynamicPlantTest, AStepAtTheRingIsSplitIntoShorterStepsOfTheSameWorld) {
   EXPECT_NE(whole.trocarJoints(), fine.trocarJoints());
 }
 
+// the split starts a step before the contact does: a shaft within the pairs' gap (a contact
+// MuJoCo reports without force) already gets the split step, so the first step that touches is
+// resolved too
+TEST_F(DynamicPlantTest, AStepThatStartsInTheGapBeforeTheRingIsSplitToo) {
+  WorldConfig cfg = toolThroughTrocarConfig();
+  ASSERT_GT(cfg.trocar_contact_lookahead, 0.0);
+  DynamicPlant split(loadShared(cfg), 0.001, Integrator::kImplicitFast, 4);
+  WorldConfig fine_cfg = cfg;
+  fine_cfg.timestep = 0.001 / 4;
+  DynamicPlant fine(loadShared(fine_cfg), 0.001, Integrator::kImplicitFast, 1);
+  JointVector cmd = JointVector::Zero(kTestArmDof);
+  cmd[0] = 0.02;  // rad/s: the shaft closes on the ring at about 1 cm/s
+  int k = 0;
+  // until the shaft is in the gap: a contact reported, none exerting force
+  while (!(split.data()->ncon > 0 && split.trocarContactCount() == 0) && k < 400) {
+    ASSERT_EQ(split.step(cmd), StepStatus::kOk);
+    ++k;
+  }
+  ASSERT_LT(k, 400) << "the shaft never came within the gap of the ring";
+  EXPECT_EQ(split.trocarContactForce(), 0.0);
+  copyState(split, fine);
+  ASSERT_EQ(split.step(cmd), StepStatus::kOk);
+  ASSERT_EQ(fine.step(cmd), StepStatus::kOk);
+  EXPECT_EQ(split.q(), fine.q());
+  EXPECT_EQ(split.trocarJoints(), fine.trocarJoints());
+}
+
 // the ring force is the mean over the control period's physics steps, not the last one's
 TEST_F(DynamicPlantTest, TheRingForceIsTheMeanOverTheControlPeriod) {
   MjModelShared m = loadShared(toolThroughTrocarConfig());
